@@ -1,0 +1,54 @@
+//! `cargo fmu [--write-generated]`: builds the release library, writes
+//! target/fmu/BallScrewEHSA.fmu, and with `--write-generated` rewrites the
+//! committed modelDescription.xml and C header from the code.
+
+use ballscrew_ehsa::ExportedModel;
+use ballscrew_ehsa::fmi::Model;
+use fmu_packager::{COMMITTED_HEADER, COMMITTED_XML, header, model_description, package, platform, root};
+use std::path::PathBuf;
+use std::process::{Command, ExitCode};
+
+fn main() -> ExitCode {
+    let root = root();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if let Some(unknown) = args.iter().find(|a| *a != "--write-generated") {
+        eprintln!("unknown argument {unknown}; usage: cargo fmu [--write-generated]");
+        return ExitCode::FAILURE;
+    }
+    if args.iter().any(|a| a == "--write-generated") {
+        for (path, text) in [(COMMITTED_XML, model_description()), (COMMITTED_HEADER, header(&root))] {
+            if let Err(e) = std::fs::write(root.join(path), text) {
+                eprintln!("cannot write {path}: {e}");
+                return ExitCode::FAILURE;
+            }
+            println!("wrote {path}");
+        }
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let built = Command::new(cargo)
+        .args(["build", "--quiet", "--release", "--lib", "-p", "ballscrew_ehsa"])
+        .current_dir(&root)
+        .status();
+    if !matches!(built, Ok(s) if s.success()) {
+        eprintln!("cargo build --release --lib failed");
+        return ExitCode::FAILURE;
+    }
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let (_, prefix, suffix) = platform();
+    let library = target.join("release").join(format!("{prefix}ballscrew_ehsa.{suffix}"));
+    let fmu = target
+        .join("fmu")
+        .join(format!("{}.fmu", ExportedModel::INFO.model_identifier));
+    match package(&library, &fmu) {
+        Ok(()) => {
+            println!("{}", fmu.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("cannot package {}: {e}", library.display());
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,568 @@
+//! The C side of the framework: the FMI 2.0 C types, and one generic function
+//! per API call that turns the importer's pointers into safe values, catches
+//! every panic, and calls [`Instance`]. All `unsafe` code of the crate is here.
+//!
+//! [`exports`] holds the `#[no_mangle]` symbols for the crate's model.
+
+#![allow(
+    non_camel_case_types,
+    non_snake_case,
+    non_upper_case_globals,
+    clippy::missing_safety_doc
+)]
+
+pub mod exports;
+
+use super::instance::{Call, Failure, Instance, Snapshot, StatusKind};
+use super::{Model, Status};
+use libc::{c_char, c_double, c_int, c_uint, c_void, size_t};
+use std::ffi::{CStr, CString};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::ptr;
+
+pub type fmi2Component = *mut c_void;
+pub type fmi2ComponentEnvironment = *mut c_void;
+pub type fmi2FMUstate = *mut c_void;
+pub type fmi2ValueReference = c_uint;
+pub type fmi2Real = c_double;
+pub type fmi2Integer = c_int;
+pub type fmi2Boolean = c_int;
+pub type fmi2Char = c_char;
+pub type fmi2String = *const fmi2Char;
+pub type fmi2Byte = c_char;
+/// A C enum, taken as `int` so that no value an importer passes is UB.
+pub type fmi2Status = c_int;
+pub type fmi2Type = c_int;
+pub type fmi2StatusKind = c_int;
+
+pub type fmi2CallbackLogger =
+    Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>;
+pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(size_t, size_t) -> *mut c_void>;
+pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
+pub type fmi2StepFinished = Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>;
+
+#[repr(C)]
+pub struct fmi2CallbackFunctions {
+    pub logger: fmi2CallbackLogger,
+    pub allocateMemory: fmi2CallbackAllocateMemory,
+    pub freeMemory: fmi2CallbackFreeMemory,
+    pub stepFinished: fmi2StepFinished,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
+
+pub const fmi2True: fmi2Boolean = 1;
+pub const fmi2False: fmi2Boolean = 0;
+
+/// Marks a live component, so that a stale or foreign pointer is refused
+/// rather than used (as far as reading one word of it allows).
+const LIVE: u64 = 0x4253_4548_5341_0002;
+const FREED: u64 = 0xdead_0000_dead_0000;
+
+/// What an `fmi2Component` points to.
+struct Component<M: Model> {
+    cookie: u64,
+    instance: Instance<M>,
+    /// FMU states this instance handed out and has not freed.
+    states: Vec<*mut Snapshot<M>>,
+}
+
+fn status(s: Status) -> fmi2Status {
+    s as fmi2Status
+}
+
+unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
+    let c = c.cast::<Component<M>>();
+    if c.is_null() || !c.is_aligned() {
+        return None;
+    }
+    // SAFETY: non-null and aligned; the cookie tells a live component of ours.
+    let component = unsafe { &mut *c };
+    (component.cookie == LIVE).then_some(component)
+}
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `body` on the instance behind `c` if `call` is allowed in its state.
+/// No panic leaves: one is logged and returns fmi2Error.
+unsafe fn guarded<M: Model>(
+    c: fmi2Component,
+    call: Call,
+    body: impl FnOnce(&mut Instance<M>, &mut Vec<*mut Snapshot<M>>) -> Result<Status, Failure>,
+) -> fmi2Status {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let Some(comp) = (unsafe { component::<M>(c) }) else {
+            return Status::Error;
+        };
+        let Component { instance, states, .. } = comp;
+        instance.run(call, |inst| body(inst, states)).unwrap_or_else(|s| s)
+    }));
+    match result {
+        Ok(s) => status(s),
+        Err(payload) => {
+            if let Some(comp) = unsafe { component::<M>(c) } {
+                let message = format!("{}: internal error: {}", call.name(), panic_message(&*payload));
+                let _ = catch_unwind(AssertUnwindSafe(|| comp.instance.fail(&message)));
+            }
+            status(Status::Error)
+        }
+    }
+}
+
+/// `ptr[..n]`, refusing NULL (when `n > 0`), misaligned or oversized arrays.
+unsafe fn slice<'a, T>(ptr: *const T, n: size_t, what: &str) -> Result<&'a [T], Failure> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if ptr.is_null() {
+        return Err(format!("{what} is NULL but its length is {n}"));
+    }
+    if !ptr.is_aligned() || n > isize::MAX as usize / size_of::<T>().max(1) {
+        return Err(format!("{what} is not a valid array of {n} elements"));
+    }
+    // SAFETY: the importer promises n readable elements at ptr, checked above for
+    // what can be checked.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: size_t, what: &str) -> Result<&'a mut [T], Failure> {
+    unsafe { slice(ptr.cast_const(), n, what) }?;
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    // SAFETY: as in `slice`; the importer hands the array over for writing.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// A C string, or None for NULL. Invalid UTF-8 is replaced, not refused.
+unsafe fn string(ptr: fmi2String) -> Option<String> {
+    // SAFETY: a non-NULL fmi2String is a NUL-terminated C string.
+    (!ptr.is_null()).then(|| unsafe { CStr::from_ptr(ptr) }.to_string_lossy().into_owned())
+}
+
+fn c_string(s: &str) -> CString {
+    CString::new(s.replace('\0', "\u{FFFD}")).expect("NULs were replaced")
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() || !functions.is_aligned() {
+            return ptr::null_mut();
+        }
+        // SAFETY: checked non-NULL; copied, so the importer may free it later.
+        let (logger, environment) = unsafe { ((*functions).logger, (*functions).componentEnvironment) };
+        let name = unsafe { string(instance_name) };
+        let c_name = c_string(name.as_deref().unwrap_or(""));
+        let log: super::instance::Logger = Box::new(move |s: Status, category: &str, message: &str| {
+            if let Some(logger) = logger {
+                let (category, message) = (c_string(category), c_string(message));
+                // SAFETY: the importer's logger, called as fmi2CallbackLogger with
+                // "%s" as the format so that a '%' in the text is harmless.
+                unsafe {
+                    logger(
+                        environment,
+                        c_name.as_ptr(),
+                        status(s),
+                        category.as_ptr(),
+                        c"%s".as_ptr(),
+                        message.as_ptr(),
+                    )
+                };
+            }
+        });
+        let Some(name) = name else {
+            log(Status::Error, "logStatusError", "fmi2Instantiate: instanceName is NULL");
+            return ptr::null_mut();
+        };
+        let Some(guid) = (unsafe { string(guid) }) else {
+            log(Status::Error, "logStatusError", "fmi2Instantiate: fmuGUID is NULL");
+            return ptr::null_mut();
+        };
+        let resources = unsafe { string(resource_location) };
+        if let Err(message) = Instance::<M>::check_instantiation(&name, fmu_type, &guid, resources.as_deref()) {
+            log(Status::Error, "logStatusError", &message);
+            return ptr::null_mut();
+        }
+        let instance = Instance::<M>::new(&name, log, logging_on != fmi2False);
+        instance.trace(|| format!("fmi2Instantiate: instance \"{name}\" of {}", M::INFO.model_identifier));
+        Box::into_raw(Box::new(Component {
+            cookie: LIVE,
+            instance,
+            states: Vec::new(),
+        }))
+        .cast()
+    }));
+    result.unwrap_or(ptr::null_mut())
+}
+
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        if let Some(comp) = unsafe { component::<M>(c) } {
+            comp.instance.trace(|| "fmi2FreeInstance".into());
+            comp.cookie = FREED;
+            // SAFETY: every pointer in `states` came from Box::into_raw.
+            for state in comp.states.drain(..) {
+                drop(unsafe { Box::from_raw(state) });
+            }
+            drop(unsafe { Box::from_raw(c.cast::<Component<M>>()) });
+        }
+    }));
+}
+
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: size_t,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SetDebugLogging, |inst, _| {
+            let pointers = slice(categories, n, "categories[]")?;
+            let mut names = Vec::with_capacity(n);
+            for (i, &p) in pointers.iter().enumerate() {
+                names.push(string(p).ok_or_else(|| format!("categories[{i}] is NULL"))?);
+            }
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            inst.set_debug_logging(logging_on != fmi2False, &names)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SetupExperiment, |inst, _| {
+            inst.trace(|| format!("fmi2SetupExperiment: startTime = {start_time}, stopTime = {stop_time} (defined: {stop_time_defined})"));
+            let stop = (stop_time_defined != fmi2False).then_some(stop_time);
+            inst.setup_experiment(start_time, stop)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// The calls that take only the instance.
+pub unsafe fn simple<M: Model>(c: fmi2Component, call: Call) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, call, |inst, _| {
+            inst.trace(|| call.name().into());
+            match call {
+                Call::EnterInitializationMode => inst.enter_initialization_mode()?,
+                Call::ExitInitializationMode => inst.exit_initialization_mode()?,
+                Call::Terminate => inst.terminate()?,
+                Call::Reset => inst.reset()?,
+                Call::CancelStep => return Err("no asynchronous step is in progress".into()),
+                other => return Err(format!("{} takes arguments", other.name())),
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::GetReal, |inst, _| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let values = slice_mut(value, n, "value[]")?;
+            inst.get_real(vrs, values)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SetReal, |inst, _| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let values = slice(value, n, "value[]")?;
+            inst.trace(|| format!("fmi2SetReal: vr = {vrs:?}, value = {values:?}"));
+            inst.set_real(vrs, values)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Get and set of Integer, Boolean and String: checked like the Real ones;
+/// this framework's models have no such variables.
+pub unsafe fn other_type<M: Model, T>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *const T,
+) -> fmi2Status {
+    let type_name = match call {
+        Call::GetInteger | Call::SetInteger => "an Integer",
+        Call::GetBoolean | Call::SetBoolean => "a Boolean",
+        _ => "a String",
+    };
+    unsafe {
+        guarded::<M>(c, call, |inst, _| {
+            let vrs = slice(vr, n, "vr[]")?;
+            slice(value, n, "value[]")?;
+            inst.no_variables_of_type(type_name, vrs)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::GetFMUstate, |inst, states| {
+            let slot = slice_mut(state, 1, "FMUstate")?;
+            let snapshot = inst.get_fmu_state();
+            store_state(slot, states, snapshot)
+        })
+    }
+}
+
+/// Puts `snapshot` into `*slot`: in place if it holds one of our states,
+/// else as a new one.
+fn store_state<M: Model>(
+    slot: &mut [fmi2FMUstate],
+    states: &mut Vec<*mut Snapshot<M>>,
+    snapshot: Snapshot<M>,
+) -> Result<Status, Failure> {
+    let existing = slot[0].cast::<Snapshot<M>>();
+    if existing.is_null() {
+        let fresh = Box::into_raw(Box::new(snapshot));
+        states.push(fresh);
+        slot[0] = fresh.cast();
+    } else if states.contains(&existing) {
+        // SAFETY: one of ours, alive (it is in `states`).
+        unsafe { *existing = snapshot };
+    } else {
+        return Err(format!(
+            "*FMUstate = {existing:p} is neither NULL nor an FMU state of this instance"
+        ));
+    }
+    Ok(Status::Ok)
+}
+
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SetFMUstate, |inst, states| {
+            let known = Component::<M>::owns_in(states, state)?;
+            inst.set_fmu_state(&*known);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+impl<M: Model> Component<M> {
+    fn owns_in(states: &[*mut Snapshot<M>], state: fmi2FMUstate) -> Result<*mut Snapshot<M>, Failure> {
+        let state = state.cast::<Snapshot<M>>();
+        if state.is_null() {
+            return Err("the FMU state is NULL".into());
+        }
+        if states.contains(&state) {
+            Ok(state)
+        } else {
+            Err(format!("{state:p} is not an FMU state of this instance (or was freed)"))
+        }
+    }
+}
+
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::FreeFMUstate, |_, states| {
+            let slot = slice_mut(state, 1, "FMUstate")?;
+            if slot[0].is_null() {
+                return Ok(Status::Ok);
+            }
+            let known = Component::<M>::owns_in(states, slot[0])?;
+            states.retain(|&s| s != known);
+            drop(Box::from_raw(known));
+            slot[0] = ptr::null_mut();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut size_t,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SerializedFMUstateSize, |_, states| {
+            let out = slice_mut(size, 1, "size")?;
+            let known = Component::<M>::owns_in(states, state)?;
+            out[0] = Instance::<M>::serialize(&*known)?.len();
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: size_t,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SerializeFMUstate, |_, states| {
+            let known = Component::<M>::owns_in(states, state)?;
+            let data = Instance::<M>::serialize(&*known)?;
+            if size != data.len() {
+                return Err(format!(
+                    "size = {size}, but the state serializes to {} bytes (fmi2SerializedFMUstateSize)",
+                    data.len()
+                ));
+            }
+            let out = slice_mut(bytes.cast::<u8>(), size, "serializedState[]")?;
+            out.copy_from_slice(&data);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: size_t,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::DeSerializeFMUstate, |_, states| {
+            let data = slice(bytes.cast::<u8>(), size, "serializedState[]")?;
+            let slot = slice_mut(state, 1, "FMUstate")?;
+            let snapshot = Instance::<M>::deserialize(data)?;
+            store_state(slot, states, snapshot)
+        })
+    }
+}
+
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknown: *const fmi2ValueReference,
+    n_unknown: size_t,
+    known: *const fmi2ValueReference,
+    n_known: size_t,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::GetDirectionalDerivative, |inst, _| {
+            let unknowns = slice(unknown, n_unknown, "vUnknown_ref[]")?;
+            let knowns = slice(known, n_known, "vKnown_ref[]")?;
+            let seed = slice(dv_known, n_known, "dvKnown[]")?;
+            let out = slice_mut(dv_unknown, n_unknown, "dvUnknown[]")?;
+            inst.directional_derivative(unknowns, knowns, seed, out)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SetRealInputDerivatives, |inst, _| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let orders = slice(order, n, "order[]")?;
+            let values = slice(value, n, "value[]")?;
+            inst.trace(|| format!("fmi2SetRealInputDerivatives: vr = {vrs:?}, order = {orders:?}, value = {values:?}"));
+            inst.set_real_input_derivatives(vrs, orders, values)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::GetRealOutputDerivatives, |inst, _| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let orders = slice(order, n, "order[]")?;
+            let values = slice_mut(value, n, "value[]")?;
+            inst.get_real_output_derivatives(vrs, orders, values)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    current_point: fmi2Real,
+    step: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::DoStep, |inst, _| {
+            inst.trace(|| {
+                format!("fmi2DoStep: currentCommunicationPoint = {current_point}, communicationStepSize = {step}")
+            });
+            inst.do_step(current_point, step)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// `fmi2Get*Status`: `write` stores the answer.
+pub unsafe fn get_status<M: Model, T>(
+    c: fmi2Component,
+    call: Call,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(&Instance<M>, StatusKind) -> Result<T, Failure>,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, call, |inst, _| {
+            let out = slice_mut(value, 1, "value")?;
+            let kind = StatusKind::from_raw(kind).ok_or_else(|| format!("{kind} is not an fmi2StatusKind"))?;
+            out[0] = answer(inst, kind)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub fn bool_to_c(b: bool) -> fmi2Boolean {
+    if b { fmi2True } else { fmi2False }
+}

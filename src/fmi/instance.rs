@@ -1,0 +1,706 @@
+//! One FMU instance in safe Rust: the FMI 2.0 Co-Simulation state machine,
+//! every argument check, logging, and FMU states. The C layer ([`super::ffi`])
+//! only turns pointers into slices and strings and calls these methods.
+
+use super::Model;
+use super::variables::{Causality, Variable};
+use serde::{Deserialize, Serialize};
+
+/// `fmi2Status`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// The states of the FMI 2.0 Co-Simulation state machine (section 4.2.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// The log categories every model of this framework offers.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusError", "Calls that return fmi2Error, with the reason"),
+    ("logStatusWarning", "Calls that return fmi2Warning, with the reason"),
+    ("logCalls", "Every FMI call with its arguments (verbose)"),
+];
+const CATEGORY_ERROR: usize = 0;
+const CATEGORY_WARNING: usize = 1;
+const CATEGORY_CALLS: usize = 2;
+
+/// The FMI functions that take an instance, for the state table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Call {
+    pub fn name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi2SetDebugLogging",
+            Call::SetupExperiment => "fmi2SetupExperiment",
+            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Call::Terminate => "fmi2Terminate",
+            Call::Reset => "fmi2Reset",
+            Call::GetReal => "fmi2GetReal",
+            Call::GetInteger => "fmi2GetInteger",
+            Call::GetBoolean => "fmi2GetBoolean",
+            Call::GetString => "fmi2GetString",
+            Call::SetReal => "fmi2SetReal",
+            Call::SetInteger => "fmi2SetInteger",
+            Call::SetBoolean => "fmi2SetBoolean",
+            Call::SetString => "fmi2SetString",
+            Call::GetFMUstate => "fmi2GetFMUstate",
+            Call::SetFMUstate => "fmi2SetFMUstate",
+            Call::FreeFMUstate => "fmi2FreeFMUstate",
+            Call::SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
+            Call::SerializeFMUstate => "fmi2SerializeFMUstate",
+            Call::DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
+            Call::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Call::DoStep => "fmi2DoStep",
+            Call::CancelStep => "fmi2CancelStep",
+            Call::GetStatus => "fmi2GetStatus",
+            Call::GetRealStatus => "fmi2GetRealStatus",
+            Call::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Call::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Call::GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+
+    /// The states in which the standard allows the call (the table at the
+    /// end of FMI 2.0 section 4.2.4). No call is allowed in Fatal.
+    pub fn allowed_in(self, state: State) -> bool {
+        use State::*;
+        let after_instantiation = matches!(
+            state,
+            Instantiated | InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error
+        );
+        let readable = matches!(
+            state,
+            InitializationMode | StepComplete | StepFailed | StepCanceled | Terminated | Error
+        );
+        match self {
+            Call::SetDebugLogging => after_instantiation || state == StepInProgress,
+            Call::SetupExperiment | Call::EnterInitializationMode => state == Instantiated,
+            Call::ExitInitializationMode => state == InitializationMode,
+            Call::Terminate => matches!(state, StepComplete | StepFailed),
+            Call::Reset
+            | Call::GetFMUstate
+            | Call::SetFMUstate
+            | Call::FreeFMUstate
+            | Call::SerializedFMUstateSize
+            | Call::SerializeFMUstate
+            | Call::DeSerializeFMUstate => after_instantiation,
+            Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => readable,
+            Call::GetDirectionalDerivative => readable,
+            Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => {
+                matches!(state, Instantiated | InitializationMode | StepComplete)
+            }
+            Call::SetRealInputDerivatives => matches!(state, Instantiated | InitializationMode | StepComplete),
+            Call::GetRealOutputDerivatives => {
+                matches!(state, StepComplete | StepFailed | StepCanceled | Terminated | Error)
+            }
+            Call::DoStep => state == StepComplete,
+            Call::CancelStep => state == StepInProgress,
+            Call::GetStatus
+            | Call::GetRealStatus
+            | Call::GetIntegerStatus
+            | Call::GetBooleanStatus
+            | Call::GetStringStatus => matches!(state, StepComplete | StepInProgress | StepFailed | Terminated),
+        }
+    }
+}
+
+/// `fmi2StatusKind`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+}
+
+impl StatusKind {
+    pub fn from_raw(kind: i32) -> Option<Self> {
+        Some(match kind {
+            0 => StatusKind::DoStepStatus,
+            1 => StatusKind::PendingStatus,
+            2 => StatusKind::LastSuccessfulTime,
+            3 => StatusKind::Terminated,
+            _ => return None,
+        })
+    }
+}
+
+/// Where the importer's log messages go: `(status, category, message)`.
+pub type Logger = Box<dyn Fn(Status, &str, &str)>;
+
+/// An FMU state: everything needed to resume bit-identically.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Snapshot<M> {
+    state: State,
+    start_time: f64,
+    stop_time: Option<f64>,
+    model: M,
+}
+
+/// The serialized form of a [`Snapshot`], with what identifies its model.
+#[derive(Serialize, Deserialize)]
+struct Serialized<M> {
+    format: u32,
+    model_identifier: String,
+    guid: String,
+    snapshot: Snapshot<M>,
+}
+
+/// Bump when the serialized layout changes.
+const SERIALIZATION_FORMAT: u32 = 1;
+
+/// What a call failed with: the message for the log.
+pub type Failure = String;
+
+/// One FMU instance.
+pub struct Instance<M: Model> {
+    name: String,
+    logger: Logger,
+    categories: [bool; 3],
+    state: State,
+    start_time: f64,
+    stop_time: Option<f64>,
+    model: M,
+}
+
+/// The communication point an importer passes may differ from the FMU's time
+/// by the rounding of its own arithmetic (`t + h` against `n * h`): allow a
+/// thousand ulps of the time, far below any meaningful step.
+fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e3 * f64::EPSILON * a.abs().max(b.abs()).max(1.0)
+}
+
+impl<M: Model> Instance<M> {
+    /// `fmi2Instantiate`'s checks of its arguments.
+    pub fn check_instantiation(
+        name: &str,
+        fmu_type: i32,
+        guid: &str,
+        resource_location: Option<&str>,
+    ) -> Result<(), Failure> {
+        if fmu_type != 1 {
+            return Err(match fmu_type {
+                0 => "fmi2Instantiate: this FMU supports Co-Simulation only, not Model Exchange (fmuType = fmi2ModelExchange)".into(),
+                other => format!("fmi2Instantiate: fmuType = {other} is not an fmi2Type"),
+            });
+        }
+        let expected = M::guid();
+        if guid != expected {
+            return Err(format!(
+                "fmi2Instantiate: GUID \"{guid}\" does not match this FMU's \"{expected}\" (modelDescription.xml and binary differ)"
+            ));
+        }
+        if let Some(uri) = resource_location {
+            if !is_uri(uri) {
+                return Err(format!(
+                    "fmi2Instantiate: fmuResourceLocation \"{uri}\" is not a URI (expected e.g. file:///path/resources)"
+                ));
+            }
+        }
+        if name.is_empty() {
+            return Err("fmi2Instantiate: instanceName is empty".into());
+        }
+        Ok(())
+    }
+
+    /// A new instance in the Instantiated state, every variable at its start value.
+    pub fn new(name: &str, logger: Logger, logging_on: bool) -> Self {
+        let experiment = M::INFO.default_experiment;
+        let mut model = M::new();
+        model.start(experiment.start_time);
+        Self {
+            name: name.to_owned(),
+            logger,
+            categories: [true, true, logging_on],
+            state: State::Instantiated,
+            start_time: experiment.start_time,
+            stop_time: None,
+            model,
+        }
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    fn log(&self, status: Status, category: usize, message: &str) {
+        if self.categories[category] {
+            (self.logger)(status, LOG_CATEGORIES[category].0, message);
+        }
+    }
+
+    /// Logs a trace of a call when `logCalls` is on; `args` is built lazily.
+    pub fn trace(&self, args: impl FnOnce() -> String) {
+        if self.categories[CATEGORY_CALLS] {
+            self.log(Status::Ok, CATEGORY_CALLS, &args());
+        }
+    }
+
+    /// Runs `body` if `call` is allowed now. A failure is logged with the
+    /// call's name and, as the standard says, puts the instance in the Error
+    /// state, where getters still answer and Reset or SetFMUstate recover.
+    pub fn run<T>(&mut self, call: Call, body: impl FnOnce(&mut Self) -> Result<T, Failure>) -> Result<T, Status> {
+        if !call.allowed_in(self.state) {
+            let message = format!(
+                "{}: Illegal call sequence: not allowed in state {:?}",
+                call.name(),
+                self.state
+            );
+            self.fail(&message);
+            return Err(Status::Error);
+        }
+        match body(self) {
+            Ok(value) => Ok(value),
+            Err(reason) => {
+                self.fail(&format!("{}: {reason}", call.name()));
+                Err(Status::Error)
+            }
+        }
+    }
+
+    /// Logs an error and enters the Error state (Fatal stays Fatal).
+    pub fn fail(&mut self, message: &str) {
+        self.log(Status::Error, CATEGORY_ERROR, message);
+        if self.state != State::Fatal {
+            self.state = State::Error;
+        }
+    }
+
+    pub fn warn(&self, message: &str) {
+        self.log(Status::Warning, CATEGORY_WARNING, message);
+    }
+
+    fn variable(vr: u32) -> Result<&'static Variable<M::Slot>, Failure> {
+        M::variables()
+            .get(vr as usize)
+            .ok_or_else(|| format!("unknown value reference {vr}"))
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Result<(), Failure> {
+        if categories.is_empty() {
+            self.categories = [logging_on; 3];
+            return Ok(());
+        }
+        let mut updated = self.categories;
+        for name in categories {
+            let index = LOG_CATEGORIES.iter().position(|(c, _)| c == name).ok_or_else(|| {
+                let known: Vec<&str> = LOG_CATEGORIES.iter().map(|(c, _)| *c).collect();
+                format!("unknown log category \"{name}\" (known: {})", known.join(", "))
+            })?;
+            updated[index] = logging_on;
+        }
+        self.categories = updated;
+        Ok(())
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<(), Failure> {
+        if !start_time.is_finite() {
+            return Err(format!("startTime = {start_time} is not finite"));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(format!(
+                    "stopTime = {stop} is not finite and >= startTime = {start_time}"
+                ));
+            }
+        }
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.model.start(start_time);
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.model.start(self.start_time);
+        self.state = State::InitializationMode;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.model.exit_initialization()?;
+        self.state = State::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Failure> {
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    /// Back to Instantiated with every variable at its start value.
+    pub fn reset(&mut self) -> Result<(), Failure> {
+        let experiment = M::INFO.default_experiment;
+        self.model = M::new();
+        self.start_time = experiment.start_time;
+        self.stop_time = None;
+        self.model.start(self.start_time);
+        self.state = State::Instantiated;
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        for &vr in vrs {
+            Self::variable(vr)?;
+        }
+        let table = M::variables();
+        self.model
+            .get_reals(&mut vrs.iter().map(|&vr| table[vr as usize].slot), values);
+        Ok(())
+    }
+
+    /// Checks every value first, so that a refused call applies none.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        let mut accepted = Vec::with_capacity(vrs.len());
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let var = Self::variable(vr)?;
+            self.check_settable(vr, var)?;
+            var.validity.check(value).map_err(|why| {
+                format!(
+                    "{} = {value} refused: {why} (value reference {vr}); the value was not applied",
+                    var.name
+                )
+            })?;
+            accepted.push((var.slot, value));
+        }
+        for (slot, value) in accepted {
+            self.model.set_real(slot, value);
+        }
+        Ok(())
+    }
+
+    fn check_settable(&self, vr: u32, var: &Variable<M::Slot>) -> Result<(), Failure> {
+        let allowed = match self.state {
+            State::Instantiated | State::InitializationMode => var.is_settable_before_initialization(),
+            _ => var.is_settable_while_stepping(),
+        };
+        if allowed {
+            return Ok(());
+        }
+        Err(match var.causality {
+            Causality::Output | Causality::CalculatedParameter => format!(
+                "{} (value reference {vr}) is a {} and cannot be set",
+                var.name,
+                var.causality.as_str()
+            ),
+            _ => format!(
+                "{} (value reference {vr}) is a {} {} and can only be set before fmi2ExitInitializationMode",
+                var.name,
+                var.variability.as_str(),
+                var.causality.as_str()
+            ),
+        })
+    }
+
+    /// For Integer, Boolean and String calls: this framework's models have
+    /// Real variables only, so any value reference is of the wrong type.
+    pub fn no_variables_of_type(&self, type_name: &str, vrs: &[u32]) -> Result<(), Failure> {
+        match vrs.first() {
+            None => Ok(()),
+            Some(&vr) => Err(match Self::variable(vr) {
+                Ok(var) => format!("{} (value reference {vr}) is a Real, not {type_name}", var.name),
+                Err(unknown) => unknown,
+            }),
+        }
+    }
+
+    pub fn get_fmu_state(&self) -> Snapshot<M> {
+        Snapshot {
+            state: self.state,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            model: self.model.clone(),
+        }
+    }
+
+    /// Restores a state saved earlier; this also leaves the Error state.
+    pub fn set_fmu_state(&mut self, snapshot: &Snapshot<M>) {
+        self.state = snapshot.state;
+        self.start_time = snapshot.start_time;
+        self.stop_time = snapshot.stop_time;
+        self.model = snapshot.model.clone();
+    }
+
+    pub fn serialize(snapshot: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
+        let wrapped = Serialized {
+            format: SERIALIZATION_FORMAT,
+            model_identifier: M::INFO.model_identifier.to_owned(),
+            guid: M::guid().to_owned(),
+            snapshot: snapshot.clone(),
+        };
+        postcard::to_allocvec(&wrapped).map_err(|e| format!("cannot serialize the FMU state: {e}"))
+    }
+
+    /// Decodes and checks a serialized state: its model and GUID, its FMI
+    /// state, and every value against the variable table.
+    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, Failure> {
+        let (wrapped, rest): (Serialized<M>, _) =
+            postcard::take_from_bytes(bytes).map_err(|e| format!("not a serialized FMU state of this FMU ({e})"))?;
+        if !rest.is_empty() {
+            return Err(format!("{} bytes follow the serialized FMU state", rest.len()));
+        }
+        if wrapped.format != SERIALIZATION_FORMAT
+            || wrapped.model_identifier != M::INFO.model_identifier
+            || wrapped.guid != M::guid()
+        {
+            return Err(format!(
+                "the serialized FMU state is of {} {} (format {}), not of this FMU",
+                wrapped.model_identifier, wrapped.guid, wrapped.format
+            ));
+        }
+        let snapshot = wrapped.snapshot;
+        if matches!(snapshot.state, State::StepInProgress | State::Fatal) {
+            return Err(format!("the serialized FMU state is in state {:?}", snapshot.state));
+        }
+        if !snapshot.start_time.is_finite() || snapshot.stop_time.is_some_and(|s| !s.is_finite()) {
+            return Err("the serialized FMU state has a non-finite start or stop time".into());
+        }
+        for var in M::variables() {
+            let value = snapshot.model.get_real(var.slot);
+            let valid = match var.causality {
+                Causality::Parameter | Causality::Input => var.validity.check(value).is_ok(),
+                _ => value.is_finite(),
+            };
+            if !valid {
+                return Err(format!("the serialized FMU state has {} = {value}", var.name));
+            }
+        }
+        snapshot.model.check_state()?;
+        Ok(snapshot)
+    }
+
+    /// `fmi2GetDirectionalDerivative`: unknowns are outputs (and calculated
+    /// parameters in Initialization Mode), knowns are inputs (and parameters
+    /// in Initialization Mode).
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), Failure> {
+        let initializing = self.state == State::InitializationMode;
+        let mut unknown_slots = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            let var = Self::variable(vr)?;
+            let ok =
+                var.causality == Causality::Output || initializing && var.causality == Causality::CalculatedParameter;
+            if !ok {
+                return Err(format!(
+                    "{} (value reference {vr}) is a {}, not an unknown here",
+                    var.name,
+                    var.causality.as_str()
+                ));
+            }
+            unknown_slots.push(var.slot);
+        }
+        let mut known_slots = Vec::with_capacity(knowns.len());
+        for (&vr, &s) in knowns.iter().zip(seed) {
+            let var = Self::variable(vr)?;
+            let ok = var.causality == Causality::Input || initializing && var.causality == Causality::Parameter;
+            if !ok {
+                return Err(format!(
+                    "{} (value reference {vr}) is a {}, not a known here",
+                    var.name,
+                    var.causality.as_str()
+                ));
+            }
+            if !s.is_finite() {
+                return Err(format!("seed {s} for {} is not finite", var.name));
+            }
+            known_slots.push(var.slot);
+        }
+        self.model
+            .directional_derivative(&unknown_slots, &known_slots, seed, out);
+        Ok(())
+    }
+
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<(), Failure> {
+        let max = M::INFO.max_input_derivative_order;
+        let mut accepted = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let var = Self::variable(vr)?;
+            if var.causality != Causality::Input {
+                return Err(format!("{} (value reference {vr}) is not an input", var.name));
+            }
+            if order < 1 || order as usize > max {
+                return Err(format!("order {order} for {} is not in 1..={max}", var.name));
+            }
+            if !value.is_finite() {
+                return Err(format!("derivative {value} of {} is not finite", var.name));
+            }
+            accepted.push((var.slot, order as usize, value));
+        }
+        // Checked as a whole before any is applied.
+        let mut trial = self.model.clone();
+        for &(slot, order, value) in &accepted {
+            trial.set_input_derivative(slot, order, value)?;
+        }
+        self.model = trial;
+        Ok(())
+    }
+
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> Result<(), Failure> {
+        let max = M::INFO.max_output_derivative_order;
+        for ((&vr, &order), value) in vrs.iter().zip(orders).zip(values.iter_mut()) {
+            let var = Self::variable(vr)?;
+            if var.causality != Causality::Output {
+                return Err(format!("{} (value reference {vr}) is not an output", var.name));
+            }
+            if order < 1 || order as usize > max {
+                return Err(format!("order {order} for {} is not in 1..={max}", var.name));
+            }
+            *value = self.model.output_derivative(var.slot, order as usize);
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, current_point: f64, step: f64) -> Result<(), Failure> {
+        if !(step.is_finite() && step > 0.0) {
+            return Err(format!("communicationStepSize = {step} must be finite and > 0"));
+        }
+        let time = self.model.time();
+        if !current_point.is_finite() || !same_time(current_point, time) {
+            return Err(format!(
+                "currentCommunicationPoint = {current_point} is not the FMU's time {time}"
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            let end = current_point + step;
+            if end > stop && !same_time(end, stop) {
+                return Err(format!(
+                    "the step to {end} passes the stopTime {stop} given to fmi2SetupExperiment"
+                ));
+            }
+        }
+        self.model.do_step(current_point, step)
+    }
+
+    pub fn status(&self, kind: StatusKind) -> Result<Status, Failure> {
+        match kind {
+            StatusKind::DoStepStatus => Ok(Status::Ok),
+            other => Err(format!("{other:?} is not a status of type fmi2Status")),
+        }
+    }
+
+    pub fn real_status(&self, kind: StatusKind) -> Result<f64, Failure> {
+        match kind {
+            StatusKind::LastSuccessfulTime => Ok(self.model.time()),
+            other => Err(format!("{other:?} is not a status of type fmi2Real")),
+        }
+    }
+
+    pub fn boolean_status(&self, kind: StatusKind) -> Result<bool, Failure> {
+        match kind {
+            StatusKind::Terminated => Ok(false),
+            other => Err(format!("{other:?} is not a status of type fmi2Boolean")),
+        }
+    }
+
+    pub fn string_status(&self, kind: StatusKind) -> Result<&'static str, Failure> {
+        match kind {
+            StatusKind::PendingStatus => {
+                Err("no asynchronous step is pending (fmi2DoStep never returns fmi2Pending)".into())
+            }
+            other => Err(format!("{other:?} is not a status of type fmi2String")),
+        }
+    }
+}
+
+/// `scheme:` followed by anything, per RFC 3986's scheme syntax.
+fn is_uri(s: &str) -> bool {
+    match s.split_once(':') {
+        Some((scheme, _)) => {
+            let mut chars = scheme.chars();
+            chars.next().is_some_and(|c| c.is_ascii_alphabetic())
+                && chars.all(|c| c.is_ascii_alphanumeric() || "+-.".contains(c))
+        }
+        None => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn uri_check() {
+        assert!(is_uri("file:///tmp/x/resources"));
+        assert!(is_uri("file:/C:/x"));
+        assert!(!is_uri("/tmp/x"));
+        assert!(!is_uri("C"));
+        assert!(!is_uri(":x"));
+    }
+
+    #[test]
+    fn communication_point_tolerance() {
+        assert!(same_time(20.0, 19.999_999_999_999_996));
+        assert!(!same_time(20.0, 20.000_001));
+        assert!(same_time(0.0, 1e-14));
+        assert!(!same_time(0.0, 1e-9));
+    }
+}

@@ -1,0 +1,338 @@
+//! modelDescription.xml, generated from a model's table and info.
+
+use super::instance::LOG_CATEGORIES;
+use super::variables::{Causality, UNITS};
+use super::{Model, Variable};
+use serde::Serialize;
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct Description {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: &'static str,
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@author")]
+    author: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@generationTool")]
+    generation_tool: String,
+    #[serde(rename = "@variableNamingConvention")]
+    naming: &'static str,
+    #[serde(rename = "@numberOfEventIndicators")]
+    event_indicators: u32,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    units: UnitDefinitions,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: Experiment,
+    #[serde(rename = "ModelVariables")]
+    variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    variable_step: bool,
+    #[serde(rename = "@canInterpolateInputs")]
+    interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: usize,
+    #[serde(rename = "@canRunAsynchronuously")]
+    asynchronous: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    no_memory_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    directional_derivative: bool,
+}
+
+#[derive(Serialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    units: Vec<Unit>,
+}
+
+#[derive(Serialize)]
+struct Unit {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base: BaseUnit,
+}
+
+#[derive(Serialize)]
+struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@A", skip_serializing_if = "is_zero")]
+    a: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct LogCategories {
+    #[serde(rename = "Category")]
+    categories: Vec<Category>,
+}
+
+#[derive(Serialize)]
+struct Category {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct Experiment {
+    #[serde(rename = "@startTime")]
+    start: String,
+    #[serde(rename = "@stopTime")]
+    stop: String,
+    #[serde(rename = "@tolerance")]
+    tolerance: String,
+    #[serde(rename = "@stepSize")]
+    step: String,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "ScalarVariable")]
+    variables: Vec<ScalarVariable>,
+}
+
+#[derive(Serialize)]
+struct ScalarVariable {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@valueReference")]
+    value_reference: usize,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+    #[serde(rename = "Real")]
+    real: Real,
+}
+
+#[derive(Serialize)]
+struct Real {
+    #[serde(rename = "@unit")]
+    unit: &'static str,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<String>,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "Outputs")]
+    outputs: Unknowns,
+    #[serde(rename = "InitialUnknowns")]
+    initial_unknowns: Unknowns,
+}
+
+#[derive(Serialize)]
+struct Unknowns {
+    #[serde(rename = "Unknown")]
+    unknowns: Vec<Unknown>,
+}
+
+#[derive(Serialize)]
+struct Unknown {
+    #[serde(rename = "@index")]
+    index: usize,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    dependencies: Option<String>,
+}
+
+/// A number as the XML writes it: Rust's shortest round-trip form.
+fn number(x: f64) -> String {
+    format!("{x}")
+}
+
+/// 1-based index in `ModelVariables` of the variable in `slot`.
+fn index_of<S: Copy + PartialEq + std::fmt::Debug>(table: &[Variable<S>], slot: S) -> usize {
+    table
+        .iter()
+        .position(|v| v.slot == slot)
+        .unwrap_or_else(|| panic!("dependency {slot:?} is not in the variable table"))
+        + 1
+}
+
+fn render<M: Model>(guid: String) -> String {
+    let info = M::INFO;
+    let table = M::variables();
+    let used_units: Vec<&str> = table.iter().map(|v| v.unit).collect();
+    let units = UNITS
+        .iter()
+        .filter(|(name, _)| used_units.contains(name))
+        .map(|&(name, [kg, m, s, a, rad])| Unit {
+            name,
+            base: BaseUnit { kg, m, s, a, rad },
+        })
+        .collect();
+    let variables = table
+        .iter()
+        .enumerate()
+        .map(|(vr, v)| {
+            let (min, max) = if v.start.is_some() {
+                v.validity.bounds()
+            } else {
+                (None, None)
+            };
+            ScalarVariable {
+                name: v.name,
+                value_reference: vr,
+                description: v.description,
+                causality: v.causality.as_str(),
+                variability: v.variability.as_str(),
+                initial: v.writes_initial().then(|| v.initial().as_str()),
+                real: Real {
+                    unit: v.unit,
+                    start: v.start.map(number),
+                    min: min.map(number),
+                    max: max.map(number),
+                },
+            }
+        })
+        .collect();
+    let outputs = table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| {
+            let mut deps: Vec<usize> = v.depends_on.iter().map(|&s| index_of(table, s)).collect();
+            deps.sort_unstable();
+            Unknown {
+                index: i + 1,
+                dependencies: Some(deps.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(" ")),
+            }
+        })
+        .collect();
+    // Initialization Mode unknowns of a CS FMU: the outputs and the calculated
+    // parameters (all initial="calculated"). Without `dependencies` they depend
+    // on every known, which is exactly true of most of them in that mode.
+    let initial_unknowns = table
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+        .map(|(i, _)| Unknown {
+            index: i + 1,
+            dependencies: None,
+        })
+        .collect();
+    let experiment = info.default_experiment;
+    let description = Description {
+        fmi_version: "2.0",
+        model_name: info.model_name,
+        guid,
+        description: info.description,
+        author: info.author,
+        version: info.version,
+        generation_tool: format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION")),
+        naming: "flat",
+        event_indicators: 0,
+        co_simulation: CoSimulation {
+            model_identifier: info.model_identifier,
+            needs_execution_tool: false,
+            variable_step: true,
+            interpolate_inputs: true,
+            max_output_derivative_order: info.max_output_derivative_order,
+            asynchronous: false,
+            once_per_process: false,
+            no_memory_functions: true,
+            get_set_state: true,
+            serialize_state: true,
+            directional_derivative: true,
+        },
+        units: UnitDefinitions { units },
+        log_categories: LogCategories {
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|&(name, description)| Category { name, description })
+                .collect(),
+        },
+        default_experiment: Experiment {
+            start: number(experiment.start_time),
+            stop: number(experiment.stop_time),
+            tolerance: number(experiment.tolerance),
+            step: number(experiment.step_size),
+        },
+        variables: ModelVariables { variables },
+        structure: ModelStructure {
+            outputs: Unknowns { unknowns: outputs },
+            initial_unknowns: Unknowns {
+                unknowns: initial_unknowns,
+            },
+        },
+    };
+    let mut body = String::new();
+    let mut serializer = quick_xml::se::Serializer::new(&mut body);
+    serializer.indent(' ', 2);
+    description
+        .serialize(serializer)
+        .expect("the description serializes: it holds only strings and numbers");
+    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
+
+/// A GUID derived from the description's content (with the GUID left empty):
+/// stable across builds, new whenever the interface changes. Two 64-bit
+/// FNV-1a hashes with different offsets make its 128 bits.
+pub fn guid<M: Model>() -> String {
+    let text = render::<M>(String::new());
+    let fnv = |offset: u64| {
+        text.bytes()
+            .fold(offset, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+    };
+    let (a, b) = (fnv(0xcbf2_9ce4_8422_2325), fnv(0x6c62_272e_07bb_0142));
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}
+
+/// The complete modelDescription.xml of model `M`.
+pub fn model_description<M: Model>() -> String {
+    render::<M>(guid::<M>())
+}

@@ -1,0 +1,313 @@
+//! Exact time stepping of the linear BS-EHSA model.
+//!
+//! Over one step the base acceleration is the internal sine plus a quadratic
+//! polynomial in time (the external input and its first two derivatives), so
+//! the model together with the excitation is the linear time-invariant system
+//! `xi' = M xi` with `xi = [z, v, sin(w t), cos(w t), a, a', a'']`. Its step
+//! `xi(t + h) = exp(M h) xi(t)` is exact at any `h`, and so is the load energy
+//! `integral v^2 dt = xi^T G xi` with Van Loan's block exponential for `G`.
+
+use super::outputs::{self, Point, Quantity};
+use super::{Inputs, Params};
+use nalgebra::SMatrix;
+use serde::{Deserialize, Serialize};
+
+/// Size of the augmented state.
+const N: usize = 7;
+type Mat = SMatrix<f64, N, N>;
+type Mat2 = SMatrix<f64, { 2 * N }, { 2 * N }>;
+
+/// Highest input-derivative order that the step integrates exactly.
+pub const MAX_INPUT_DERIVATIVE_ORDER: usize = 2;
+
+/// Input derivatives `[first, second]` per input.
+pub type InputRates = Inputs<[f64; MAX_INPUT_DERIVATIVE_ORDER]>;
+
+/// The `M` of the augmented system, exposed for tests and studies.
+pub fn augmented_matrix(p: &Params, r_load: f64) -> SMatrix<f64, 7, 7> {
+    let m_eq = p.equivalent_mass();
+    let c = p.damping(r_load);
+    let w = p.excitation_pulsation();
+    let mut a = Mat::zeros();
+    a[(0, 1)] = 1.0;
+    a[(1, 0)] = -p.k / m_eq;
+    a[(1, 1)] = -c / m_eq;
+    // -m y''/m_eq with y'' = -A w^2 sin(w t) + a_base.
+    a[(1, 2)] = p.m * p.amplitude * w * w / m_eq;
+    a[(1, 4)] = -p.m / m_eq;
+    a[(2, 3)] = w;
+    a[(3, 2)] = -w;
+    a[(4, 5)] = 1.0;
+    a[(5, 6)] = 1.0;
+    a
+}
+
+/// `exp(M h)` and `G = integral_0^h exp(M s)^T Q exp(M s) ds` with `Q = e_v e_v^T`.
+///
+/// Van Loan's exponential is taken on a step short enough for it to be well
+/// conditioned, then doubled back up with `G(2h) = G(h) + Phi^T G(h) Phi`.
+fn discretise(m: &Mat, h: f64) -> (Mat, Mat) {
+    let norm = (0..N)
+        .map(|i| m.row(i).iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let mut doublings = 0;
+    let mut h0 = h;
+    while norm * h0 > 0.5 && doublings < 200 {
+        h0 *= 0.5;
+        doublings += 1;
+    }
+    let mut block = Mat2::zeros();
+    block.fixed_view_mut::<N, N>(0, 0).copy_from(&(-m.transpose() * h0));
+    block[(1, N + 1)] = h0; // Q = e_v e_v^T, v is state 1
+    block.fixed_view_mut::<N, N>(N, N).copy_from(&(m * h0));
+    let e = block.exp();
+    let mut phi: Mat = e.fixed_view::<N, N>(N, N).into_owned();
+    let mut gram: Mat = phi.transpose() * e.fixed_view::<N, N>(0, N);
+    for _ in 0..doublings {
+        gram += phi.transpose() * gram * phi;
+        phi *= phi;
+    }
+    let gram = (gram + gram.transpose()) * 0.5;
+    (phi, gram)
+}
+
+/// What one step size and one set of parameters make of the system.
+#[derive(Clone, Debug)]
+struct Discretisation {
+    params: Params,
+    r_load: f64,
+    step: f64,
+    /// Rows of `exp(M h)` for z and v.
+    zv: [[f64; N]; 2],
+    /// `G` of [`discretise`], so that `integral v^2 = xi^T G xi`.
+    gram: [[f64; N]; N],
+}
+
+impl Discretisation {
+    fn new(params: Params, r_load: f64, step: f64) -> Self {
+        let (phi, g) = discretise(&augmented_matrix(&params, r_load), step);
+        let row = |i: usize| std::array::from_fn(|j| phi[(i, j)]);
+        Self {
+            params,
+            r_load,
+            step,
+            zv: [row(0), row(1)],
+            gram: std::array::from_fn(|i| std::array::from_fn(|j| g[(i, j)])),
+        }
+    }
+}
+
+/// Two step sizes that differ by the rounding of `t_next - t` near `time`
+/// (a few ulps of the time) share one discretisation: the state then moves by
+/// about `w * 1e-13` relative, far below the 1e-10 the model promises.
+fn same_step(a: f64, b: f64, time: f64) -> bool {
+    (a - b).abs() <= 64.0 * f64::EPSILON * time.abs().max(a.abs())
+}
+
+fn dot(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The BS-EHSA with its state: a pure, exactly integrated simulator.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Harvester {
+    pub params: Params,
+    pub inputs: Inputs,
+    /// Input derivatives at the current time, used over the next step only.
+    pub input_rates: InputRates,
+    /// Absolute time, s.
+    pub time: f64,
+    /// Time at the start of the run, s.
+    pub start_time: f64,
+    /// Stroke, m.
+    pub z: f64,
+    /// Stroke velocity, m/s.
+    pub v: f64,
+    /// Energy delivered to the load since the start, J.
+    pub e_load: f64,
+    /// Energy lost in the internal resistance since the start, J.
+    pub e_int: f64,
+    /// The step size the cached discretisation was built for. Kept in the
+    /// serialized state so a restored run rebuilds the very same matrices.
+    basis_step: Option<f64>,
+    #[serde(skip)]
+    cache: Option<Discretisation>,
+}
+
+impl Harvester {
+    /// A run starting at `start_time` from the initial conditions in `params`.
+    pub fn new(params: Params, inputs: Inputs, start_time: f64) -> Self {
+        Self {
+            z: params.z0,
+            v: params.v0,
+            params,
+            inputs,
+            input_rates: InputRates {
+                r_load: [0.0; 2],
+                y_base: [0.0; 2],
+                v_base: [0.0; 2],
+                a_base: [0.0; 2],
+            },
+            time: start_time,
+            start_time,
+            e_load: 0.0,
+            e_int: 0.0,
+            basis_step: None,
+            cache: None,
+        }
+    }
+
+    /// Restarts the run at `start_time` from the initial conditions, keeping
+    /// parameters and inputs.
+    pub fn restart(&mut self, start_time: f64) {
+        *self = Self {
+            cache: self.cache.take(),
+            ..Self::new(self.params, self.inputs, start_time)
+        };
+    }
+
+    pub fn point(&self) -> Point<f64> {
+        Point {
+            time: self.time,
+            elapsed: self.time - self.start_time,
+            z: self.z,
+            v: self.v,
+            e_load: self.e_load,
+            e_int: self.e_int,
+        }
+    }
+
+    /// Every reported quantity now.
+    pub fn quantities(&self) -> [f64; Quantity::COUNT] {
+        outputs::evaluate(&self.params, &self.inputs, &self.point())
+    }
+
+    /// One reported quantity now.
+    pub fn quantity(&self, q: Quantity) -> f64 {
+        self.quantities()[q as usize]
+    }
+
+    /// First time derivative of every reported quantity now.
+    pub fn quantity_rates(&self) -> [f64; Quantity::COUNT] {
+        let first = self.input_rates.map(|_, r| r[0]);
+        outputs::time_derivatives(&self.params, &self.inputs, &first, &self.point())
+    }
+
+    fn discretisation(&mut self, h: f64) -> &Discretisation {
+        let step = match self.basis_step {
+            Some(b) if same_step(b, h, self.time) => b,
+            _ => h,
+        };
+        self.basis_step = Some(step);
+        let stale = match &self.cache {
+            Some(d) => d.step != step || d.r_load != self.inputs.r_load || d.params != self.params,
+            None => true,
+        };
+        if stale {
+            self.cache = Some(Discretisation::new(self.params, self.inputs.r_load, step));
+        }
+        self.cache.as_ref().expect("just filled")
+    }
+
+    /// Advances by `h > 0` seconds, exactly. The inputs move along their
+    /// polynomial to the end of the step; their derivatives are then cleared.
+    pub fn step(&mut self, h: f64) {
+        let phase = self.params.excitation_pulsation() * self.time;
+        let (s, c) = phase.sin_cos();
+        let a = self.inputs.a_base;
+        let [a1, a2] = self.input_rates.a_base;
+        let xi = [self.z, self.v, s, c, a, a1, a2];
+        let (g_load, g_int) = (
+            self.params.load_power_gain(self.inputs.r_load),
+            self.params.internal_power_gain(self.inputs.r_load),
+        );
+        let d = self.discretisation(h);
+        let z = dot(&d.zv[0], &xi);
+        let v = dot(&d.zv[1], &xi);
+        let v_squared: f64 = (0..N).map(|i| xi[i] * dot(&d.gram[i], &xi)).sum();
+        self.z = z;
+        self.v = v;
+        self.e_load += g_load * v_squared;
+        self.e_int += g_int * v_squared;
+        let advance = |x: &mut f64, [r1, r2]: [f64; 2]| *x += h * (r1 + 0.5 * h * r2);
+        advance(&mut self.inputs.y_base, self.input_rates.y_base);
+        advance(&mut self.inputs.v_base, self.input_rates.v_base);
+        advance(&mut self.inputs.a_base, self.input_rates.a_base);
+        self.input_rates = InputRates {
+            r_load: [0.0; 2],
+            y_base: [0.0; 2],
+            v_base: [0.0; 2],
+            a_base: [0.0; 2],
+        };
+        self.time += h;
+    }
+
+    /// Steps from `self.time` to `t_end` with steps of at most `max_step`.
+    pub fn advance_to(&mut self, t_end: f64, max_step: f64) {
+        while t_end - self.time > 1e-12 * t_end.abs().max(1.0) {
+            let h = (t_end - self.time).min(max_step);
+            self.step(h);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gram_matches_quadrature_of_the_propagated_state() {
+        // G from Van Loan and doubling against 5-point Gauss-Legendre on
+        // exp(M s) taken directly, for a step that needs doublings.
+        let p = Params::PAPER;
+        let m = augmented_matrix(&p, 490.0);
+        let h = 0.25;
+        let (phi, g) = discretise(&m, h);
+        let direct = (m * h).exp();
+        assert!((phi - direct).norm() < 1e-12 * direct.norm());
+        let nodes = [
+            (0.0, 128.0 / 225.0),
+            (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+            (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+            (0.906_179_845_938_664, 0.236_926_885_056_189_08),
+            (-0.906_179_845_938_664, 0.236_926_885_056_189_08),
+        ];
+        let pieces = 400;
+        let width = h / pieces as f64;
+        let mut quad = Mat::zeros();
+        for i in 0..pieces {
+            for (x, w) in nodes {
+                let s = (i as f64 + 0.5 + 0.5 * x) * width;
+                let e = (m * s).exp();
+                let row = e.row(1);
+                quad += row.transpose() * row * (0.5 * w * width);
+            }
+        }
+        assert!((g - quad).norm() < 1e-11 * quad.norm(), "{}", (g - quad).norm());
+    }
+
+    #[test]
+    fn polynomial_input_is_integrated_exactly() {
+        // With no sine and a(t) = a0 + a1 t + a2 t^2 / 2 on a system with no
+        // spring and no damping, z is the fourth-degree polynomial m/m_eq * ...
+        let p = Params {
+            k: 0.0,
+            k_e: 0.0,
+            amplitude: 0.0,
+            ..Params::PAPER
+        };
+        let mut h = Harvester::new(p, Inputs::PAPER, 0.0);
+        let (a0, a1, a2) = (2.0, -3.0, 5.0);
+        h.inputs.a_base = a0;
+        h.input_rates.a_base = [a1, a2];
+        let t = 0.3;
+        h.step(t);
+        let g = -p.m / p.equivalent_mass();
+        let z = g * (a0 * t * t / 2.0 + a1 * t.powi(3) / 6.0 + a2 * t.powi(4) / 24.0);
+        let v = g * (a0 * t + a1 * t * t / 2.0 + a2 * t.powi(3) / 6.0);
+        assert!((h.z - z).abs() < 1e-14, "{} {}", h.z, z);
+        assert!((h.v - v).abs() < 1e-14);
+        assert!((h.inputs.a_base - (a0 + a1 * t + a2 * t * t / 2.0)).abs() < 1e-15);
+        assert_eq!(h.input_rates.a_base, [0.0, 0.0]);
+    }
+}
