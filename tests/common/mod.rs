@@ -1,0 +1,189 @@
+//! A tiny in-process importer over the exported C functions, for tests.
+#![allow(dead_code, unsafe_code)]
+
+use ballscrew_ehsa::ExportedModel;
+use ballscrew_ehsa::fmi::Model;
+use ballscrew_ehsa::fmi::ffi::exports::*;
+use ballscrew_ehsa::fmi::ffi::*;
+use std::cell::RefCell;
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::ptr;
+
+pub const OK: fmi2Status = 0;
+pub const ERROR: fmi2Status = 3;
+
+/// What the logger saw: (instance name, status, category, message).
+#[derive(Default)]
+pub struct Log {
+    pub entries: RefCell<Vec<(String, fmi2Status, String, String)>>,
+}
+
+impl Log {
+    pub fn messages(&self) -> Vec<String> {
+        self.entries.borrow().iter().map(|e| e.3.clone()).collect()
+    }
+
+    pub fn last(&self) -> String {
+        self.messages().last().cloned().unwrap_or_default()
+    }
+
+    pub fn clear(&self) {
+        self.entries.borrow_mut().clear();
+    }
+}
+
+/// Receives `(env, name, status, category, "%s", message)`. Declared with the
+/// one variadic argument the FMU passes; on x86-64 and AArch64 Linux a
+/// variadic call reaches such a function intact.
+unsafe extern "C" fn record(
+    env: fmi2ComponentEnvironment,
+    name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    message: fmi2String,
+) {
+    let text = |p: fmi2String| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    assert_eq!(text(format), "%s", "the message must be passed through a %s format");
+    let log = unsafe { &*(env as *const Log) };
+    log.entries
+        .borrow_mut()
+        .push((text(name), status, text(category), text(message)));
+}
+
+pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    type Exact =
+        unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
+    // SAFETY: see `record`.
+    let logger = unsafe { std::mem::transmute::<Exact, unsafe extern "C" fn(_, _, _, _, _, ...)>(record) };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: log as *const Log as *mut c_void,
+    }
+}
+
+pub fn guid() -> CString {
+    CString::new(ExportedModel::guid()).unwrap()
+}
+
+/// Value reference of a variable by name.
+pub fn vr(name: &str) -> u32 {
+    ExportedModel::variables()
+        .iter()
+        .position(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}")) as u32
+}
+
+pub struct Fmu {
+    pub c: fmi2Component,
+    pub log: Box<Log>,
+}
+
+impl Fmu {
+    /// Instantiated, not initialized.
+    pub fn instantiate(name: &str) -> Self {
+        let log = Box::new(Log::default());
+        let functions = callbacks(&log);
+        let name = CString::new(name).unwrap();
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid().as_ptr(), ptr::null(), &functions, 0, 0) };
+        assert!(!c.is_null(), "instantiate failed: {:?}", log.messages());
+        Self { c, log }
+    }
+
+    /// Instantiated with `params`, initialized at t = 0, ready to step.
+    pub fn ready(params: &[(&str, f64)]) -> Self {
+        let fmu = Self::instantiate("test");
+        assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        for &(name, value) in params {
+            assert_eq!(fmu.set(name, value), OK, "{:?}", fmu.log.messages());
+        }
+        assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+        fmu
+    }
+
+    pub fn set(&self, name: &str, value: f64) -> fmi2Status {
+        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
+    }
+
+    pub fn get(&self, name: &str) -> f64 {
+        let mut value = f64::NAN;
+        let status = unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut value) };
+        assert_eq!(status, OK, "get {name}: {:?}", self.log.messages());
+        value
+    }
+
+    pub fn get_all(&self) -> Vec<f64> {
+        let n = ExportedModel::variables().len();
+        let vrs: Vec<u32> = (0..n as u32).collect();
+        let mut values = vec![0.0; n];
+        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), n, values.as_mut_ptr()) }, OK);
+        values
+    }
+
+    pub fn time(&self) -> f64 {
+        let mut t = f64::NAN;
+        assert_eq!(unsafe { fmi2GetRealStatus(self.c, 2, &mut t) }, OK);
+        t
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+
+    /// Steps from the current time `n` times by `h`, as importers do.
+    pub fn run(&self, n: usize, h: f64) {
+        let t0 = self.time();
+        for i in 0..n {
+            let t = t0 + i as f64 * h;
+            let next = t0 + (i + 1) as f64 * h;
+            assert_eq!(self.step(t, next - t), OK, "{:?}", self.log.messages());
+        }
+    }
+
+    pub fn state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
+        s
+    }
+
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0;
+        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) }, OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), size) },
+            OK
+        );
+        bytes
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        match unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) } {
+            OK => Ok(s),
+            other => Err(other),
+        }
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+pub fn c(s: &str) -> CString {
+    CString::new(s).unwrap()
+}
+
+pub fn null<T>() -> *const T {
+    ptr::null()
+}
+
+pub fn cstr_ptr(s: &CStr) -> *const c_char {
+    s.as_ptr()
+}
