@@ -242,12 +242,12 @@ impl<M: Model> Instance<M> {
                 "fmi2Instantiate: GUID \"{guid}\" does not match this FMU's \"{expected}\" (modelDescription.xml and binary differ)"
             ));
         }
-        if let Some(uri) = resource_location {
-            if !is_uri(uri) {
-                return Err(format!(
-                    "fmi2Instantiate: fmuResourceLocation \"{uri}\" is not a URI (expected e.g. file:///path/resources)"
-                ));
-            }
+        if let Some(uri) = resource_location
+            && !is_uri(uri)
+        {
+            return Err(format!(
+                "fmi2Instantiate: fmuResourceLocation \"{uri}\" is not a URI (expected e.g. file:///path/resources)"
+            ));
         }
         if name.is_empty() {
             return Err("fmi2Instantiate: instanceName is empty".into());
@@ -357,12 +357,12 @@ impl<M: Model> Instance<M> {
         if !start_time.is_finite() {
             return Err(format!("startTime = {start_time} is not finite"));
         }
-        if let Some(stop) = stop_time {
-            if !(stop.is_finite() && stop >= start_time) {
-                return Err(format!(
-                    "stopTime = {stop} is not finite and >= startTime = {start_time}"
-                ));
-            }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(format!(
+                "stopTime = {stop} is not finite and >= startTime = {start_time}"
+            ));
         }
         self.start_time = start_time;
         self.stop_time = stop_time;

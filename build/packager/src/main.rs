@@ -23,6 +23,17 @@ fn main() -> ExitCode {
             }
             println!("wrote {path}");
         }
+        let readme_path = root.join("README.md");
+        let updated = std::fs::read_to_string(&readme_path)
+            .ok()
+            .and_then(|r| ballscrew_ehsa::fmi::docs::readme_with_table::<ExportedModel>(&r));
+        match updated.map(|text| std::fs::write(&readme_path, text)) {
+            Some(Ok(())) => println!("wrote the variable table of README.md"),
+            _ => {
+                eprintln!("cannot update README.md (are its table markers there?)");
+                return ExitCode::FAILURE;
+            }
+        }
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let built = Command::new(cargo)
