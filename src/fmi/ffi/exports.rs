@@ -1,9 +1,7 @@
-//! The exported FMI 2.0 Co-Simulation symbols of this crate's library, for
-//! [`crate::ExportedModel`]. Each is one line into the generic layer; cbindgen
-//! reads this file for the committed header.
-
-use super::*;
-use crate::ExportedModel as M;
+// The exported FMI 2.0 Co-Simulation symbols, for a model `M` that the
+// including module names (with the items of `fmi::ffi` in scope). Each is one
+// line into the generic layer. Included by `fmi::ffi::exports` for the crate's
+// own model and by every further FMU's cdylib; cbindgen reads it for the header.
 
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {

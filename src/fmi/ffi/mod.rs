@@ -2,7 +2,8 @@
 //! per API call that turns the importer's pointers into safe values, catches
 //! every panic, and calls [`Instance`]. All `unsafe` code of the crate is here.
 //!
-//! [`exports`] holds the `#[no_mangle]` symbols for the crate's model.
+//! `exports.rs` holds the `#[no_mangle]` symbols; [`exports`] instantiates it
+//! for the crate's model.
 
 #![allow(
     non_camel_case_types,
@@ -11,7 +12,15 @@
     clippy::missing_safety_doc
 )]
 
-pub mod exports;
+/// The `#[no_mangle]` `fmi2*` symbols for [`crate::ExportedModel`]. A further
+/// FMU's cdylib includes the same `exports.rs` for its own model, with the
+/// `export` feature off so that the symbols are not defined twice.
+#[cfg(feature = "export")]
+pub mod exports {
+    use super::*;
+    use crate::ExportedModel as M;
+    include!("exports.rs");
+}
 
 use super::instance::{Call, Failure, Instance, Snapshot, StatusKind};
 use super::{Model, Status};
