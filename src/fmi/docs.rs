@@ -18,7 +18,11 @@ pub fn html<M: Model>(body_html: &str) -> String {
     let mut rows = String::new();
     for (vr, v) in M::variables().iter().enumerate() {
         let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
-        let valid = if v.start.is_some() { v.validity.describe() } else { "" };
+        let valid = if v.start.is_some() {
+            v.validity.describe()
+        } else {
+            String::new()
+        };
         rows += &format!(
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{start}</td><td>{valid}</td><td>{}</td></tr>\n",
             escape(v.name),
@@ -73,7 +77,11 @@ pub fn markdown<M: Model>() -> String {
     );
     for (vr, v) in M::variables().iter().enumerate() {
         let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
-        let valid = if v.start.is_some() { v.validity.describe() } else { "" };
+        let valid = if v.start.is_some() {
+            v.validity.describe()
+        } else {
+            String::new()
+        };
         let causality = match v.causality {
             super::Causality::Input => format!("input ({})", v.variability.as_str()),
             other => other.as_str().to_owned(),

@@ -3,7 +3,7 @@
 //! only turns pointers into slices and strings and calls these methods.
 
 use super::Model;
-use super::variables::{Causality, Variable};
+use super::variables::{Causality, Type, Variable};
 use serde::{Deserialize, Serialize};
 
 /// `fmi2Status`.
@@ -336,6 +336,21 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
+    /// The variable behind `vr`, which must be of type `ty`.
+    fn typed(vr: u32, ty: Type) -> Result<&'static Variable<M::Slot>, Failure> {
+        let var = Self::variable(vr)?;
+        if var.ty == ty {
+            Ok(var)
+        } else {
+            Err(format!(
+                "{} (value reference {vr}) is {}, not {}",
+                var.name,
+                article(var.ty.as_str()),
+                article(ty.as_str())
+            ))
+        }
+    }
+
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Result<(), Failure> {
         if categories.is_empty() {
             self.categories = [logging_on; 3];
@@ -400,7 +415,7 @@ impl<M: Model> Instance<M> {
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         for &vr in vrs {
-            Self::variable(vr)?;
+            Self::typed(vr, Type::Real)?;
         }
         let table = M::variables();
         self.model
@@ -412,7 +427,7 @@ impl<M: Model> Instance<M> {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         let mut accepted = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
-            let var = Self::variable(vr)?;
+            let var = Self::typed(vr, Type::Real)?;
             self.check_settable(vr, var)?;
             var.validity.check(value).map_err(|why| {
                 format!(
@@ -424,6 +439,34 @@ impl<M: Model> Instance<M> {
         }
         for (slot, value) in accepted {
             self.model.set_real(slot, value);
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            *value = self.model.get_integer(Self::typed(vr, Type::Integer)?.slot);
+        }
+        Ok(())
+    }
+
+    /// Checks every value first, so that a refused call applies none.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        let mut accepted = Vec::with_capacity(vrs.len());
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let var = Self::typed(vr, Type::Integer)?;
+            self.check_settable(vr, var)?;
+            var.validity.check(f64::from(value)).map_err(|why| {
+                format!(
+                    "{} = {value} refused: {why}, must be {} (value reference {vr}); the value was not applied",
+                    var.name,
+                    var.validity.describe()
+                )
+            })?;
+            accepted.push((var.slot, value));
+        }
+        for (slot, value) in accepted {
+            self.model.set_integer(slot, value);
         }
         Ok(())
     }
@@ -451,13 +494,17 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// For Integer, Boolean and String calls: this framework's models have
-    /// Real variables only, so any value reference is of the wrong type.
+    /// For Boolean and String calls: this framework's models have Real and
+    /// Integer variables only, so any value reference is of the wrong type.
     pub fn no_variables_of_type(&self, type_name: &str, vrs: &[u32]) -> Result<(), Failure> {
         match vrs.first() {
             None => Ok(()),
             Some(&vr) => Err(match Self::variable(vr) {
-                Ok(var) => format!("{} (value reference {vr}) is a Real, not {type_name}", var.name),
+                Ok(var) => format!(
+                    "{} (value reference {vr}) is {}, not {type_name}",
+                    var.name,
+                    article(var.ty.as_str())
+                ),
                 Err(unknown) => unknown,
             }),
         }
@@ -515,7 +562,10 @@ impl<M: Model> Instance<M> {
             return Err("the serialized FMU state has a non-finite start or stop time".into());
         }
         for var in M::variables() {
-            let value = snapshot.model.get_real(var.slot);
+            let value = match var.ty {
+                Type::Real => snapshot.model.get_real(var.slot),
+                Type::Integer => f64::from(snapshot.model.get_integer(var.slot)),
+            };
             let valid = match var.causality {
                 Causality::Parameter | Causality::Input => var.validity.check(value).is_ok(),
                 _ => value.is_finite(),
@@ -541,7 +591,7 @@ impl<M: Model> Instance<M> {
         let initializing = self.state == State::InitializationMode;
         let mut unknown_slots = Vec::with_capacity(unknowns.len());
         for &vr in unknowns {
-            let var = Self::variable(vr)?;
+            let var = Self::typed(vr, Type::Real)?;
             let ok =
                 var.causality == Causality::Output || initializing && var.causality == Causality::CalculatedParameter;
             if !ok {
@@ -555,7 +605,7 @@ impl<M: Model> Instance<M> {
         }
         let mut known_slots = Vec::with_capacity(knowns.len());
         for (&vr, &s) in knowns.iter().zip(seed) {
-            let var = Self::variable(vr)?;
+            let var = Self::typed(vr, Type::Real)?;
             let ok = var.causality == Causality::Input || initializing && var.causality == Causality::Parameter;
             if !ok {
                 return Err(format!(
@@ -578,7 +628,7 @@ impl<M: Model> Instance<M> {
         let max = M::INFO.max_input_derivative_order;
         let mut accepted = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let var = Self::variable(vr)?;
+            let var = Self::typed(vr, Type::Real)?;
             if var.causality != Causality::Input {
                 return Err(format!("{} (value reference {vr}) is not an input", var.name));
             }
@@ -607,7 +657,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<(), Failure> {
         let max = M::INFO.max_output_derivative_order;
         for ((&vr, &order), value) in vrs.iter().zip(orders).zip(values.iter_mut()) {
-            let var = Self::variable(vr)?;
+            let var = Self::typed(vr, Type::Real)?;
             if var.causality != Causality::Output {
                 return Err(format!("{} (value reference {vr}) is not an output", var.name));
             }
@@ -669,6 +719,12 @@ impl<M: Model> Instance<M> {
             other => Err(format!("{other:?} is not a status of type fmi2String")),
         }
     }
+}
+
+/// "a Real", "an Integer".
+fn article(type_name: &str) -> String {
+    let vowel = type_name.starts_with(['A', 'E', 'I', 'O', 'U']);
+    format!("{} {type_name}", if vowel { "an" } else { "a" })
 }
 
 /// `scheme:` followed by anything, per RFC 3986's scheme syntax.

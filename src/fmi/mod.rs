@@ -11,7 +11,7 @@ pub mod variables;
 pub mod xml;
 
 pub use instance::{Instance, Snapshot, State, Status};
-pub use variables::{Causality, Validity, Variability, Variable};
+pub use variables::{Causality, Type, Validity, Variability, Variable};
 
 use serde::{Serialize, de::DeserializeOwned};
 use std::fmt::Debug;
@@ -69,6 +69,14 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
 
     /// Stores a parameter or input that passed the table's checks.
     fn set_real(&mut self, slot: Self::Slot, value: f64);
+
+    /// For models with Integer variables.
+    fn get_integer(&self, _slot: Self::Slot) -> i32 {
+        0
+    }
+
+    /// Stores an Integer parameter or input that passed the table's checks.
+    fn set_integer(&mut self, _slot: Self::Slot, _value: i32) {}
 
     /// Cross-variable checks and set-up at `fmi2ExitInitializationMode`.
     fn exit_initialization(&mut self) -> Result<(), String>;

@@ -55,14 +55,16 @@ impl Initial {
     }
 }
 
-/// Which values a settable Real accepts. Every rule also requires a finite value.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Which values a settable variable accepts. Every rule also requires a finite value.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Validity {
     Finite,
     Positive,
     NonNegative,
     /// An efficiency, in (0, 1].
     Fraction,
+    /// In `[min, max]`.
+    Range(f64, f64),
 }
 
 impl Validity {
@@ -76,6 +78,7 @@ impl Validity {
             Validity::Positive if x <= 0.0 => Err("must be > 0"),
             Validity::NonNegative if x < 0.0 => Err("must be >= 0"),
             Validity::Fraction if !(x > 0.0 && x <= 1.0) => Err("must be in (0, 1]"),
+            Validity::Range(min, max) if !(min..=max).contains(&x) => Err("is out of range"),
             _ => Ok(()),
         }
     }
@@ -86,28 +89,48 @@ impl Validity {
             Validity::Finite => (None, None),
             Validity::Positive | Validity::NonNegative => (Some(0.0), None),
             Validity::Fraction => (Some(0.0), Some(1.0)),
+            Validity::Range(min, max) => (Some(min), Some(max)),
         }
     }
 
-    pub fn describe(self) -> &'static str {
+    pub fn describe(self) -> String {
         match self {
-            Validity::Finite => "finite",
-            Validity::Positive => "> 0",
-            Validity::NonNegative => ">= 0",
-            Validity::Fraction => "in (0, 1]",
+            Validity::Finite => "finite".into(),
+            Validity::Positive => "> 0".into(),
+            Validity::NonNegative => ">= 0".into(),
+            Validity::Fraction => "in (0, 1]".into(),
+            Validity::Range(min, max) => format!("{min} to {max}"),
         }
     }
 }
 
-/// A Real variable; the FMI types this framework's models need.
+/// The FMI types this framework's models use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    Real,
+    Integer,
+}
+
+impl Type {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Type::Real => "Real",
+            Type::Integer => "Integer",
+        }
+    }
+}
+
+/// One model variable.
 #[derive(Clone, Copy, Debug)]
 pub struct Variable<S: 'static> {
     pub name: &'static str,
+    pub ty: Type,
     pub description: &'static str,
     pub causality: Causality,
     pub variability: Variability,
+    /// Unit of a Real ("" for an Integer).
     pub unit: &'static str,
-    /// Start value (parameters and inputs).
+    /// Start value (parameters and inputs); an Integer's is integral.
     pub start: Option<f64>,
     pub validity: Validity,
     /// Where the model keeps or computes the value.
@@ -128,6 +151,7 @@ impl<S: Copy> Variable<S> {
     ) -> Self {
         Self {
             name,
+            ty: Type::Real,
             description,
             causality: Causality::Parameter,
             variability: Variability::Fixed,
@@ -150,6 +174,7 @@ impl<S: Copy> Variable<S> {
     ) -> Self {
         Self {
             name,
+            ty: Type::Real,
             description,
             causality: Causality::Input,
             variability,
@@ -171,6 +196,7 @@ impl<S: Copy> Variable<S> {
     ) -> Self {
         Self {
             name,
+            ty: Type::Real,
             description,
             causality: Causality::Output,
             variability,
@@ -185,12 +211,36 @@ impl<S: Copy> Variable<S> {
     pub const fn calculated(name: &'static str, slot: S, unit: &'static str, description: &'static str) -> Self {
         Self {
             name,
+            ty: Type::Real,
             description,
             causality: Causality::CalculatedParameter,
             variability: Variability::Fixed,
             unit,
             start: None,
             validity: Validity::Finite,
+            slot,
+            depends_on: &[],
+        }
+    }
+
+    /// A fixed Integer parameter in `[min, max]`.
+    pub const fn integer_parameter(
+        name: &'static str,
+        slot: S,
+        start: i32,
+        min: i32,
+        max: i32,
+        description: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            ty: Type::Integer,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: "",
+            start: Some(start as f64),
+            validity: Validity::Range(min as f64, max as f64),
             slot,
             depends_on: &[],
         }

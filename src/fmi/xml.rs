@@ -1,7 +1,7 @@
 //! modelDescription.xml, generated from a model's table and info.
 
 use super::instance::LOG_CATEGORIES;
-use super::variables::{Causality, UNITS};
+use super::variables::{Causality, Type, UNITS};
 use super::{Model, Variable};
 use serde::Serialize;
 
@@ -144,8 +144,20 @@ struct ScalarVariable {
     variability: &'static str,
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
     initial: Option<&'static str>,
-    #[serde(rename = "Real")]
-    real: Real,
+    #[serde(rename = "Real", skip_serializing_if = "Option::is_none")]
+    real: Option<Real>,
+    #[serde(rename = "Integer", skip_serializing_if = "Option::is_none")]
+    integer: Option<Integer>,
+}
+
+#[derive(Serialize)]
+struct Integer {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -224,12 +236,17 @@ fn render<M: Model>(guid: String) -> String {
                 causality: v.causality.as_str(),
                 variability: v.variability.as_str(),
                 initial: v.writes_initial().then(|| v.initial().as_str()),
-                real: Real {
+                real: (v.ty == Type::Real).then(|| Real {
                     unit: v.unit,
                     start: v.start.map(number),
                     min: min.map(number),
                     max: max.map(number),
-                },
+                }),
+                integer: (v.ty == Type::Integer).then(|| Integer {
+                    start: v.start.map(number),
+                    min: min.map(number),
+                    max: max.map(number),
+                }),
             }
         })
         .collect();

@@ -100,7 +100,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: size_t,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsafe { other_type::<M, _>(c, Call::GetInteger, vr, nvr, value.cast_const()) }
+    unsafe { get_integer::<M>(c, vr, nvr, value) }
 }
 
 #[unsafe(no_mangle)]
@@ -140,7 +140,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: size_t,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    unsafe { other_type::<M, _>(c, Call::SetInteger, vr, nvr, value) }
+    unsafe { set_integer::<M>(c, vr, nvr, value) }
 }
 
 #[unsafe(no_mangle)]

@@ -328,8 +328,41 @@ pub unsafe fn set_real<M: Model>(
     }
 }
 
-/// Get and set of Integer, Boolean and String: checked like the Real ones;
-/// this framework's models have no such variables.
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::GetInteger, |inst, _| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let values = slice_mut(value, n, "value[]")?;
+            inst.get_integer(vrs, values)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        guarded::<M>(c, Call::SetInteger, |inst, _| {
+            let vrs = slice(vr, n, "vr[]")?;
+            let values = slice(value, n, "value[]")?;
+            inst.trace(|| format!("fmi2SetInteger: vr = {vrs:?}, value = {values:?}"));
+            inst.set_integer(vrs, values)?;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Get and set of Boolean and String: checked like the others; this
+/// framework's models have no such variables.
 pub unsafe fn other_type<M: Model, T>(
     c: fmi2Component,
     call: Call,
@@ -338,7 +371,6 @@ pub unsafe fn other_type<M: Model, T>(
     value: *const T,
 ) -> fmi2Status {
     let type_name = match call {
-        Call::GetInteger | Call::SetInteger => "an Integer",
         Call::GetBoolean | Call::SetBoolean => "a Boolean",
         _ => "a String",
     };
