@@ -12,6 +12,7 @@ pub mod ehsa;
 #[allow(unsafe_code)]
 pub mod fmi;
 pub mod physics;
+pub mod quarter_car;
 
 /// The model this library's exported `fmi2*` symbols serve.
 pub type ExportedModel = ehsa::BallScrewEhsa;

@@ -393,6 +393,9 @@ impl<M: Model> Instance<M> {
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
         self.model.exit_initialization()?;
+        if let Some((name, x)) = self.first_non_finite() {
+            return Err(not_finite(name, x));
+        }
         self.state = State::StepComplete;
         Ok(())
     }
@@ -420,12 +423,37 @@ impl<M: Model> Instance<M> {
         let table = M::variables();
         self.model
             .get_reals(&mut vrs.iter().map(|&vr| table[vr as usize].slot), values);
-        Ok(())
+        // Parameters or inputs beyond the model's numerical range (each finite
+        // and accepted on its own) can overflow an output: say so rather than
+        // hand out a silent inf or NaN.
+        match vrs.iter().zip(values.iter()).find(|(_, x)| !x.is_finite()) {
+            Some((&vr, &x)) => Err(not_finite(table[vr as usize].name, x)),
+            None => Ok(()),
+        }
+    }
+
+    /// The first Real variable whose value is not finite, read in chunks
+    /// through a stack buffer (no allocation: this runs after every step).
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        let reals = || M::variables().iter().filter(|v| v.ty == Type::Real);
+        let mut buffer = [0.0; 64];
+        let mut done = 0;
+        loop {
+            let chunk = reals().skip(done).take(buffer.len());
+            let n = chunk.clone().count();
+            if n == 0 {
+                return None;
+            }
+            self.model.get_reals(&mut chunk.map(|v| v.slot), &mut buffer[..n]);
+            if let Some(i) = buffer[..n].iter().position(|x| !x.is_finite()) {
+                return reals().nth(done + i).map(|v| (v.name, buffer[i]));
+            }
+            done += n;
+        }
     }
 
     /// Checks every value first, so that a refused call applies none.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
-        let mut accepted = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
             let var = Self::typed(vr, Type::Real)?;
             self.check_settable(vr, var)?;
@@ -435,10 +463,12 @@ impl<M: Model> Instance<M> {
                     var.name
                 )
             })?;
-            accepted.push((var.slot, value));
         }
-        for (slot, value) in accepted {
-            self.model.set_real(slot, value);
+        // A second pass rather than a list of the accepted values: no
+        // allocation per call.
+        let table = M::variables();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.model.set_real(table[vr as usize].slot, value);
         }
         Ok(())
     }
@@ -452,7 +482,6 @@ impl<M: Model> Instance<M> {
 
     /// Checks every value first, so that a refused call applies none.
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
-        let mut accepted = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
             let var = Self::typed(vr, Type::Integer)?;
             self.check_settable(vr, var)?;
@@ -463,10 +492,12 @@ impl<M: Model> Instance<M> {
                     var.validity.describe()
                 )
             })?;
-            accepted.push((var.slot, value));
         }
-        for (slot, value) in accepted {
-            self.model.set_integer(slot, value);
+        // A second pass rather than a list of the accepted values: no
+        // allocation per call.
+        let table = M::variables();
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.model.set_integer(table[vr as usize].slot, value);
         }
         Ok(())
     }
@@ -555,7 +586,13 @@ impl<M: Model> Instance<M> {
             ));
         }
         let snapshot = wrapped.snapshot;
-        if matches!(snapshot.state, State::StepInProgress | State::Fatal) {
+        // Only the states an instance of this framework can be in: it never
+        // returns fmi2Discard, fmi2Pending or fmi2Fatal, so no step is ever
+        // failed, in progress or canceled, and nothing is fatal.
+        if !matches!(
+            snapshot.state,
+            State::Instantiated | State::InitializationMode | State::StepComplete | State::Terminated | State::Error
+        ) {
             return Err(format!("the serialized FMU state is in state {:?}", snapshot.state));
         }
         if !snapshot.start_time.is_finite() || snapshot.stop_time.is_some_and(|s| !s.is_finite()) {
@@ -621,12 +658,14 @@ impl<M: Model> Instance<M> {
         }
         self.model
             .directional_derivative(&unknown_slots, &known_slots, seed, out);
-        Ok(())
+        match unknowns.iter().zip(out.iter()).find(|(_, x)| !x.is_finite()) {
+            Some((&vr, &x)) => Err(not_finite(&format!("d {}", M::variables()[vr as usize].name), x)),
+            None => Ok(()),
+        }
     }
 
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<(), Failure> {
         let max = M::INFO.max_input_derivative_order;
-        let mut accepted = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let var = Self::typed(vr, Type::Real)?;
             if var.causality != Causality::Input {
@@ -638,12 +677,12 @@ impl<M: Model> Instance<M> {
             if !value.is_finite() {
                 return Err(format!("derivative {value} of {} is not finite", var.name));
             }
-            accepted.push((var.slot, order as usize, value));
         }
         // Checked as a whole before any is applied.
+        let table = M::variables();
         let mut trial = self.model.clone();
-        for &(slot, order, value) in &accepted {
-            trial.set_input_derivative(slot, order, value)?;
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            trial.set_input_derivative(table[vr as usize].slot, order as usize, value)?;
         }
         self.model = trial;
         Ok(())
@@ -665,6 +704,9 @@ impl<M: Model> Instance<M> {
                 return Err(format!("order {order} for {} is not in 1..={max}", var.name));
             }
             *value = self.model.output_derivative(var.slot, order as usize);
+            if !value.is_finite() {
+                return Err(not_finite(&format!("d {}/dt", var.name), *value));
+            }
         }
         Ok(())
     }
@@ -679,15 +721,28 @@ impl<M: Model> Instance<M> {
                 "currentCommunicationPoint = {current_point} is not the FMU's time {time}"
             ));
         }
-        if let Some(stop) = self.stop_time {
-            let end = current_point + step;
-            if end > stop && !same_time(end, stop) {
-                return Err(format!(
-                    "the step to {end} passes the stopTime {stop} given to fmi2SetupExperiment"
-                ));
-            }
+        let end = current_point + step;
+        if !end.is_finite() {
+            return Err(format!(
+                "the step from {current_point} by {step} ends at {end}, not a finite time"
+            ));
         }
-        self.model.do_step(current_point, step)
+        if let Some(stop) = self.stop_time
+            && end > stop
+            && !same_time(end, stop)
+        {
+            return Err(format!(
+                "the step to {end} passes the stopTime {stop} given to fmi2SetupExperiment"
+            ));
+        }
+        self.model.do_step(current_point, step)?;
+        // Parameters or inputs beyond the model's numerical range can make a
+        // step overflow: an error, never an fmi2OK with inf or NaN inside. The
+        // instance is then in the Error state, its values for debugging only.
+        match self.first_non_finite() {
+            Some((name, x)) => Err(format!("the step to t = {end}: {}", not_finite(name, x))),
+            None => Ok(()),
+        }
     }
 
     pub fn status(&self, kind: StatusKind) -> Result<Status, Failure> {
@@ -719,6 +774,14 @@ impl<M: Model> Instance<M> {
             other => Err(format!("{other:?} is not a status of type fmi2String")),
         }
     }
+}
+
+/// The message for a value the model cannot represent.
+fn not_finite(name: &str, x: f64) -> Failure {
+    format!(
+        "{name} = {x} is not finite: parameters or inputs beyond the model's numerical range \
+         (each accepted on its own, together they overflow); fmi2Reset or fmi2SetFMUstate recover"
+    )
 }
 
 /// "a Real", "an Integer".

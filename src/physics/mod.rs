@@ -6,8 +6,11 @@
 //! paper's internal sine `A sin(2 pi f t)` plus an external base motion.
 
 mod closed_form;
+pub mod harmonic;
 mod outputs;
 mod params;
+pub mod quarter_car;
+pub mod road;
 mod scalar;
 mod stepper;
 

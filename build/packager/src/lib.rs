@@ -93,9 +93,50 @@ pub fn documentation() -> String {
     ballscrew_ehsa::fmi::docs::html::<ExportedModel>(ballscrew_ehsa::ehsa::DOCUMENTATION)
 }
 
-/// Writes the `.fmu` (a zip) from the built library at `library`.
-pub fn package(library: &Path, fmu: &Path) -> std::io::Result<()> {
-    let identifier = ExportedModel::INFO.model_identifier;
+/// One FMU this workspace builds.
+pub struct Fmu {
+    pub identifier: &'static str,
+    pub model_description: fn() -> String,
+    pub documentation: fn() -> String,
+    /// `cargo build` arguments after `build --release`.
+    pub cargo_args: &'static [&'static str],
+    /// The built library, relative to the profile's target folder, less prefix and suffix.
+    pub artifact: &'static str,
+}
+
+/// The FMUs, in build order: the QuarterCarRoad build rebuilds the library
+/// without its exports, so BallScrewEHSA's own build comes last.
+pub fn fmus() -> [Fmu; 2] {
+    use ballscrew_ehsa::quarter_car::QuarterCarRoad;
+    [
+        Fmu {
+            identifier: QuarterCarRoad::INFO.model_identifier,
+            model_description: xml::model_description::<QuarterCarRoad>,
+            documentation: || {
+                ballscrew_ehsa::fmi::docs::html::<QuarterCarRoad>(ballscrew_ehsa::quarter_car::DOCUMENTATION)
+            },
+            cargo_args: &[
+                "--example",
+                "quarter_car_road",
+                "--no-default-features",
+                "--features",
+                "quarter-car-fmu",
+            ],
+            artifact: "examples/quarter_car_road",
+        },
+        Fmu {
+            identifier: ExportedModel::INFO.model_identifier,
+            model_description,
+            documentation,
+            cargo_args: &["--lib", "-p", "ballscrew_ehsa"],
+            artifact: "ballscrew_ehsa",
+        },
+    ]
+}
+
+/// Writes the `.fmu` (a zip) of `spec` from the built library at `library`.
+pub fn package(spec: &Fmu, library: &Path, fmu: &Path) -> std::io::Result<()> {
+    let identifier = spec.identifier;
     let (folder, _, suffix) = platform();
     let binary = fs::read(library)?;
     if let Some(parent) = fmu.parent() {
@@ -105,7 +146,7 @@ pub fn package(library: &Path, fmu: &Path) -> std::io::Result<()> {
     let file = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let (description, documentation) = (model_description(), documentation());
+    let (description, documentation) = ((spec.model_description)(), (spec.documentation)());
     let entries: [(String, &[u8], u32); 3] = [
         ("modelDescription.xml".into(), description.as_bytes(), 0o644),
         (format!("binaries/{folder}/{identifier}.{suffix}"), &binary, 0o755),

@@ -1,11 +1,10 @@
-//! `cargo fmu [--write-generated]`: builds the release library, writes
-//! target/fmu/BallScrewEHSA.fmu, and with `--write-generated` rewrites the
+//! `cargo fmu [--write-generated]`: builds the release libraries, writes
+//! target/fmu/BallScrewEHSA.fmu and target/fmu/QuarterCarRoad.fmu, and with `--write-generated` rewrites the
 //! committed modelDescription.xml and C header from the code.
 
 use ballscrew_ehsa::ExportedModel;
-use ballscrew_ehsa::fmi::Model;
-use fmu_packager::{COMMITTED_HEADER, COMMITTED_XML, header, model_description, package, platform, root};
-use std::path::PathBuf;
+use fmu_packager::{COMMITTED_HEADER, COMMITTED_XML, fmus, header, model_description, package, platform, root};
+use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 fn main() -> ExitCode {
@@ -36,30 +35,35 @@ fn main() -> ExitCode {
         }
     }
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let built = Command::new(cargo)
-        .args(["build", "--quiet", "--release", "--lib", "-p", "ballscrew_ehsa"])
-        .current_dir(&root)
-        .status();
-    if !matches!(built, Ok(s) if s.success()) {
-        eprintln!("cargo build --release --lib failed");
-        return ExitCode::FAILURE;
-    }
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
     let (_, prefix, suffix) = platform();
-    let library = target.join("release").join(format!("{prefix}ballscrew_ehsa.{suffix}"));
-    let fmu = target
-        .join("fmu")
-        .join(format!("{}.fmu", ExportedModel::INFO.model_identifier));
-    match package(&library, &fmu) {
-        Ok(()) => {
-            println!("{}", fmu.display());
-            ExitCode::SUCCESS
+    for spec in fmus() {
+        let built = Command::new(&cargo)
+            .args(["build", "--quiet", "--release"])
+            .args(spec.cargo_args)
+            .current_dir(&root)
+            .status();
+        if !matches!(built, Ok(s) if s.success()) {
+            eprintln!("cargo build --release {} failed", spec.cargo_args.join(" "));
+            return ExitCode::FAILURE;
         }
-        Err(e) => {
+        let artifact = Path::new(spec.artifact);
+        let file = format!(
+            "{prefix}{}.{suffix}",
+            artifact.file_name().and_then(|n| n.to_str()).unwrap_or_default()
+        );
+        let library = target
+            .join("release")
+            .join(artifact.parent().unwrap_or(Path::new("")))
+            .join(file);
+        let fmu = target.join("fmu").join(format!("{}.fmu", spec.identifier));
+        if let Err(e) = package(&spec, &library, &fmu) {
             eprintln!("cannot package {}: {e}", library.display());
-            ExitCode::FAILURE
+            return ExitCode::FAILURE;
         }
+        println!("{}", fmu.display());
     }
+    ExitCode::SUCCESS
 }

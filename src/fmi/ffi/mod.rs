@@ -17,9 +17,17 @@
 /// `export` feature off so that the symbols are not defined twice.
 #[cfg(feature = "export")]
 pub mod exports {
-    use super::*;
+    use super::prelude::*;
     use crate::ExportedModel as M;
     include!("exports.rs");
+}
+
+/// What `exports.rs` needs in scope, for every module that includes it.
+pub mod prelude {
+    pub use super::*;
+    pub use crate::fmi::instance::Call;
+    pub use libc::{c_char, size_t};
+    pub use std::ptr;
 }
 
 use super::instance::{Call, Failure, Instance, Snapshot, StatusKind};
@@ -75,7 +83,7 @@ struct Component<M: Model> {
     states: Vec<*mut Snapshot<M>>,
 }
 
-fn status(s: Status) -> fmi2Status {
+pub fn status(s: Status) -> fmi2Status {
     s as fmi2Status
 }
 
