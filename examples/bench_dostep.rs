@@ -1,0 +1,390 @@
+//! Benchmark of the FMU through its C API, as an importer sees it:
+//!
+//! ```text
+//! cargo fmu && cargo run --release --example bench_dostep [-- path/to/library.so]
+//! ```
+//!
+//! Loads the packaged binary with dlopen: binaries/linux64/BallScrewEHSA.so
+//! extracted (by `unzip`) from target/fmu/BallScrewEHSA.fmu, else
+//! target/release/libballscrew_ehsa.so (the file `cargo fmu` packages), or
+//! the library given as the argument. Then times, best and median of several
+//! repetitions: fmi2DoStep at 1 ms steps, a whole 20-s simulation,
+//! fmi2GetFMUstate + fmi2SetFMUstate, serialization + deserialization of a
+//! state, and fmi2Instantiate + fmi2FreeInstance.
+
+use libc::{c_char, c_int, c_uint, c_void, size_t};
+use std::ffi::{CStr, CString};
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+type Component = *mut c_void;
+type FmuState = *mut c_void;
+type Status = c_int;
+const OK: Status = 0;
+const CO_SIMULATION: c_int = 1;
+const FALSE: c_int = 0;
+const TRUE: c_int = 1;
+
+/// `fmi2CallbackFunctions`. The logger is variadic, which stable Rust cannot
+/// define; it is left NULL (the FMU accepts that), so a failure shows as a
+/// status only.
+#[repr(C)]
+struct Callbacks {
+    logger: *const c_void,
+    allocate_memory: Option<unsafe extern "C" fn(size_t, size_t) -> *mut c_void>,
+    free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    step_finished: *const c_void,
+    component_environment: *mut c_void,
+}
+
+/// The functions benchmarked, from dlsym.
+struct Api {
+    instantiate: unsafe extern "C" fn(
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const Callbacks,
+        c_int,
+        c_int,
+    ) -> Component,
+    free_instance: unsafe extern "C" fn(Component),
+    setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status,
+    enter_initialization_mode: unsafe extern "C" fn(Component) -> Status,
+    exit_initialization_mode: unsafe extern "C" fn(Component) -> Status,
+    reset: unsafe extern "C" fn(Component) -> Status,
+    get_real: unsafe extern "C" fn(Component, *const c_uint, size_t, *mut f64) -> Status,
+    do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> Status,
+    get_fmu_state: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
+    set_fmu_state: unsafe extern "C" fn(Component, FmuState) -> Status,
+    free_fmu_state: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
+    serialized_size: unsafe extern "C" fn(Component, FmuState, *mut size_t) -> Status,
+    serialize: unsafe extern "C" fn(Component, FmuState, *mut c_char, size_t) -> Status,
+    deserialize: unsafe extern "C" fn(Component, *const c_char, size_t, *mut FmuState) -> Status,
+}
+
+/// `dlsym(handle, name)` as a function pointer of type `F`.
+///
+/// # Safety
+/// `F` must be the C type of the symbol.
+unsafe fn symbol<F: Copy>(handle: *mut c_void, name: &str) -> F {
+    assert_eq!(size_of::<F>(), size_of::<*mut c_void>());
+    let c_name = CString::new(name).expect("symbol name");
+    let address = unsafe { libc::dlsym(handle, c_name.as_ptr()) };
+    assert!(!address.is_null(), "the library does not export {name}");
+    // SAFETY: a non-NULL function address, of type F by the caller's promise.
+    unsafe { std::mem::transmute_copy::<*mut c_void, F>(&address) }
+}
+
+fn dlerror() -> String {
+    // SAFETY: dlerror returns NULL or a C string valid until the next dl call.
+    let message = unsafe { libc::dlerror() };
+    if message.is_null() {
+        "unknown error".into()
+    } else {
+        unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned()
+    }
+}
+
+impl Api {
+    fn load(path: &Path) -> Api {
+        let c_path = CString::new(path.as_os_str().as_encoded_bytes()).expect("library path");
+        // SAFETY: loads a shared library; its initializers are Rust's (none).
+        let handle = unsafe { libc::dlopen(c_path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        assert!(!handle.is_null(), "dlopen({}): {}", path.display(), dlerror());
+        // SAFETY: each type is the standard's signature of the symbol.
+        unsafe {
+            Api {
+                instantiate: symbol(handle, "fmi2Instantiate"),
+                free_instance: symbol(handle, "fmi2FreeInstance"),
+                setup_experiment: symbol(handle, "fmi2SetupExperiment"),
+                enter_initialization_mode: symbol(handle, "fmi2EnterInitializationMode"),
+                exit_initialization_mode: symbol(handle, "fmi2ExitInitializationMode"),
+                reset: symbol(handle, "fmi2Reset"),
+                get_real: symbol(handle, "fmi2GetReal"),
+                do_step: symbol(handle, "fmi2DoStep"),
+                get_fmu_state: symbol(handle, "fmi2GetFMUstate"),
+                set_fmu_state: symbol(handle, "fmi2SetFMUstate"),
+                free_fmu_state: symbol(handle, "fmi2FreeFMUstate"),
+                serialized_size: symbol(handle, "fmi2SerializedFMUstateSize"),
+                serialize: symbol(handle, "fmi2SerializeFMUstate"),
+                deserialize: symbol(handle, "fmi2DeSerializeFMUstate"),
+            }
+        }
+    }
+}
+
+fn check(status: Status, call: &str) {
+    assert_eq!(status, OK, "{call} returned status {status}");
+}
+
+const STEP: f64 = 1e-3;
+const STEPS: usize = 20_000;
+
+/// An FMU instance; the calls check their status.
+struct Fmu<'a> {
+    api: &'a Api,
+    c: Component,
+}
+
+impl<'a> Fmu<'a> {
+    fn new(api: &'a Api, guid: &CString, callbacks: &Callbacks) -> Self {
+        let c = unsafe {
+            (api.instantiate)(
+                c"bench".as_ptr(),
+                CO_SIMULATION,
+                guid.as_ptr(),
+                c"file:///tmp/BallScrewEHSA/resources".as_ptr(),
+                callbacks,
+                FALSE,
+                FALSE,
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate returned NULL");
+        Fmu { api, c }
+    }
+
+    fn initialize(&self) {
+        unsafe {
+            check(
+                (self.api.setup_experiment)(self.c, FALSE, 0.0, 0.0, FALSE, 0.0),
+                "fmi2SetupExperiment",
+            );
+            check(
+                (self.api.enter_initialization_mode)(self.c),
+                "fmi2EnterInitializationMode",
+            );
+            check(
+                (self.api.exit_initialization_mode)(self.c),
+                "fmi2ExitInitializationMode",
+            );
+        }
+    }
+
+    fn run(&self, from: usize, to: usize) {
+        let do_step = self.api.do_step;
+        for i in from..to {
+            let status = unsafe { do_step(self.c, i as f64 * STEP, STEP, TRUE) };
+            if status != OK {
+                check(status, "fmi2DoStep");
+            }
+        }
+    }
+
+    fn get_real(&self, vr: u32) -> f64 {
+        let mut value = f64::NAN;
+        check(
+            unsafe { (self.api.get_real)(self.c, &vr, 1, &mut value) },
+            "fmi2GetReal",
+        );
+        value
+    }
+}
+
+impl Drop for Fmu<'_> {
+    fn drop(&mut self) {
+        unsafe { (self.api.free_instance)(self.c) }
+    }
+}
+
+/// Times `batch` (which does `per_batch` operations) `repetitions` times;
+/// returns the best and the median time per operation in ns.
+fn time_per_op(repetitions: usize, per_batch: usize, mut batch: impl FnMut()) -> (f64, f64) {
+    batch(); // warm-up
+    let mut ns: Vec<f64> = (0..repetitions)
+        .map(|_| {
+            let start = Instant::now();
+            batch();
+            start.elapsed().as_secs_f64() * 1e9 / per_batch as f64
+        })
+        .collect();
+    ns.sort_by(f64::total_cmp);
+    (ns[0], ns[ns.len() / 2])
+}
+
+/// The library to load, where it came from, and the folder to remove once
+/// it is loaded.
+fn library() -> (PathBuf, String, Option<PathBuf>) {
+    if let Some(path) = std::env::args_os().nth(1) {
+        return (PathBuf::from(path), "given as the argument".into(), None);
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let fmu = target.join("fmu/BallScrewEHSA.fmu");
+    let member = "binaries/linux64/BallScrewEHSA.so";
+    let dir = std::env::temp_dir().join(format!("bench_dostep-{}", std::process::id()));
+    if fmu.is_file() {
+        let unzipped = Command::new("unzip")
+            .arg("-qo")
+            .arg(&fmu)
+            .arg(member)
+            .arg("-d")
+            .arg(&dir)
+            .status();
+        if matches!(unzipped, Ok(s) if s.success()) && dir.join(member).is_file() {
+            let origin = format!("{member} extracted from {}", fmu.display());
+            return (dir.join(member), origin, Some(dir));
+        }
+        eprintln!("cannot extract {member} from {} with unzip", fmu.display());
+    }
+    let built = target.join("release/libballscrew_ehsa.so");
+    assert!(
+        built.is_file(),
+        "neither {} nor {} exists; run `cargo fmu` first",
+        fmu.display(),
+        built.display()
+    );
+    (built, "the release build packaged by `cargo fmu`".into(), None)
+}
+
+/// The GUID and the value reference of P_avg from the committed model description.
+fn guid_and_p_avg() -> (CString, u32) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
+    let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    let after = |text: &str, key: &str| -> String {
+        let start = text
+            .find(key)
+            .unwrap_or_else(|| panic!("no {key} in {}", path.display()))
+            + key.len();
+        text[start..start + text[start..].find('"').expect("closing quote")].to_owned()
+    };
+    let guid = after(&xml, " guid=\"");
+    let p_avg = &xml[xml.find("name=\"P_avg\"").expect("P_avg variable")..];
+    let vr = after(p_avg, "valueReference=\"").parse().expect("valueReference");
+    (CString::new(guid).expect("GUID"), vr)
+}
+
+fn main() {
+    let (path, origin, extracted) = library();
+    let api = Api::load(&path);
+    if let Some(dir) = extracted {
+        // Loaded: the mapping outlives the file.
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    let (guid, p_avg_vr) = guid_and_p_avg();
+    let callbacks = Callbacks {
+        logger: std::ptr::null(),
+        allocate_memory: Some(libc::calloc),
+        free_memory: Some(libc::free),
+        step_finished: std::ptr::null(),
+        component_environment: std::ptr::null_mut(),
+    };
+    println!("library: {} ({origin})", path.display());
+
+    // A whole run: instantiate, set up, initialize, 20000 steps, P_avg, free.
+    let mut p_avg = f64::NAN;
+    let (run_best, run_median) = time_per_op(15, 1, || {
+        let fmu = Fmu::new(&api, &guid, &callbacks);
+        fmu.initialize();
+        fmu.run(0, STEPS);
+        p_avg = fmu.get_real(p_avg_vr);
+    });
+    println!("headline case: P_avg = {p_avg:.4} W after 20 s at 1 ms (expected 1239.6)");
+
+    // fmi2DoStep alone: 20000 steps from a fresh start, repeated.
+    let fmu = Fmu::new(&api, &guid, &callbacks);
+    let (step_best, step_median) = time_per_op(25, STEPS, || {
+        check(unsafe { (api.reset)(fmu.c) }, "fmi2Reset");
+        fmu.initialize();
+        fmu.run(0, STEPS);
+    });
+
+    // FMU states, taken at 10 s.
+    check(unsafe { (api.reset)(fmu.c) }, "fmi2Reset");
+    fmu.initialize();
+    fmu.run(0, STEPS / 2);
+    let mut state: FmuState = std::ptr::null_mut();
+    check(unsafe { (api.get_fmu_state)(fmu.c, &mut state) }, "fmi2GetFMUstate");
+    const STATES: usize = 20_000;
+    let (state_best, state_median) = time_per_op(15, STATES, || {
+        for _ in 0..STATES {
+            unsafe {
+                check((api.get_fmu_state)(fmu.c, &mut state), "fmi2GetFMUstate");
+                check((api.set_fmu_state)(fmu.c, black_box(state)), "fmi2SetFMUstate");
+            }
+        }
+    });
+
+    let mut size: size_t = 0;
+    check(
+        unsafe { (api.serialized_size)(fmu.c, state, &mut size) },
+        "fmi2SerializedFMUstateSize",
+    );
+    let mut bytes = vec![0 as c_char; size];
+    let mut copy: FmuState = std::ptr::null_mut();
+    const SERIALIZATIONS: usize = 5_000;
+    let (serial_best, serial_median) = time_per_op(15, SERIALIZATIONS, || {
+        for _ in 0..SERIALIZATIONS {
+            unsafe {
+                let mut n: size_t = 0;
+                check(
+                    (api.serialized_size)(fmu.c, state, &mut n),
+                    "fmi2SerializedFMUstateSize",
+                );
+                check(
+                    (api.serialize)(fmu.c, state, bytes.as_mut_ptr(), n),
+                    "fmi2SerializeFMUstate",
+                );
+                check(
+                    (api.deserialize)(fmu.c, bytes.as_ptr(), n, &mut copy),
+                    "fmi2DeSerializeFMUstate",
+                );
+            }
+        }
+    });
+    unsafe {
+        check((api.free_fmu_state)(fmu.c, &mut state), "fmi2FreeFMUstate");
+        check((api.free_fmu_state)(fmu.c, &mut copy), "fmi2FreeFMUstate");
+    }
+    drop(fmu);
+
+    const INSTANCES: usize = 5_000;
+    let (instance_best, instance_median) = time_per_op(15, INSTANCES, || {
+        for _ in 0..INSTANCES {
+            drop(black_box(Fmu::new(&api, &guid, &callbacks)));
+        }
+    });
+
+    let rows = [
+        (
+            "fmi2DoStep, 1 ms step (20000 steps a run)".to_owned(),
+            step_best,
+            step_median,
+        ),
+        (
+            "whole 20-s run (instantiate .. 20000 steps .. free)".to_owned(),
+            run_best,
+            run_median,
+        ),
+        ("fmi2GetFMUstate + fmi2SetFMUstate".to_owned(), state_best, state_median),
+        (
+            format!("serialize + deserialize ({size} bytes, with size query)"),
+            serial_best,
+            serial_median,
+        ),
+        (
+            "fmi2Instantiate + fmi2FreeInstance".to_owned(),
+            instance_best,
+            instance_median,
+        ),
+    ];
+    let duration = |ns: f64| {
+        if ns < 1e4 {
+            format!("{ns:.1} ns")
+        } else {
+            format!("{:.1} us", ns / 1e3)
+        }
+    };
+    println!();
+    println!("{:<52} {:>12} {:>12}", "operation", "best", "median");
+    for (what, best, median) in &rows {
+        println!("{what:<52} {:>12} {:>12}", duration(*best), duration(*median));
+    }
+    println!();
+    let verdict = if step_best < 100.0 { "met" } else { "NOT met" };
+    println!("target < 100 ns per fmi2DoStep: {verdict} (best {step_best:.1} ns)");
+}
