@@ -113,11 +113,13 @@ def run_fmpy(step, t_end, ehsa_start=EHSA_START, wheel_start=BUMP, scheme="jacob
         t = i * step
         h = (i + 1) * step - t
         if scheme == "jacobi":
-            # As libcosim: both step, then the outputs move to the inputs (and
-            # direct-feedthrough outputs are read after that, as its observers do).
+            # As libcosim: both step, the outputs are observed, then they move
+            # to the inputs for the next step.
             ehsa.slave.doStep(t, h)
             wheel.slave.doStep(t, h)
+            sample(i + 1)
             transfer()
+            continue
         elif scheme == "gauss-seidel":
             # dF/dt and the hub's jerk depend on each other through the same loop:
             # F' = F'_0 + J j and j = j_0 + F' / m_u, with F'_0 and j_0 the rates

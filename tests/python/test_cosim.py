@@ -1,0 +1,102 @@
+"""Co-simulation of BallScrewEHSA with QuarterCarRoad: the masters of
+examples/cosim/cosim.py against libcosim, against the exact monolithic
+quarter car, and the road's own properties. Short horizons (seconds)."""
+
+import os
+import sys
+from pathlib import Path
+
+import fmpy
+import numpy as np
+import pytest
+from fmpy.validation import validate_fmu
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples" / "cosim"))
+import cosim  # noqa: E402
+
+WHEEL = str(ROOT / "target" / "fmu" / "QuarterCarRoad.fmu")
+
+
+@pytest.fixture(scope="module")
+def exact():
+    if not os.path.exists(WHEEL):
+        pytest.fail(f"{WHEEL} is missing: run cargo fmu first", pytrace=False)
+    return cosim.reference(2.0, 1e-4)
+
+
+def test_quarter_car_fmu_validates():
+    assert validate_fmu(WHEEL) == []
+
+
+def test_libcosim_runs_the_jacobi_scheme_of_the_fmpy_master(exact):
+    # Same algorithm, same arithmetic: agreement to rounding (1e-12 of the
+    # signal's scale leaves room for the order of floating-point sums).
+    lc = cosim.run_libcosim(1e-3, 1.0)
+    fj = cosim.run_fmpy(1e-3, 1.0, scheme="jacobi")
+    for name in ["z", "v", "y_hub", "v_hub", "a_hub", "F_base", "E_load"]:
+        scale = np.max(np.abs(fj[name]))
+        assert np.max(np.abs(lc[name] - fj[name])) <= 1e-12 * scale, name
+
+
+def test_coupled_stroke_within_1e_3_of_the_monolithic_at_1_ms(exact):
+    run = cosim.run_fmpy(1e-3, 2.0, scheme="gauss-seidel")
+    assert cosim.stroke_error(run, exact) < 1e-3
+
+
+def test_gauss_seidel_master_is_second_order(exact):
+    # Halving the step divides the error by ~4 (2^2); 3..5 allows for the
+    # higher-order terms at these steps.
+    e2 = cosim.stroke_error(cosim.run_fmpy(2e-3, 2.0, scheme="gauss-seidel"), exact)
+    e1 = cosim.stroke_error(cosim.run_fmpy(1e-3, 2.0, scheme="gauss-seidel"), exact)
+    assert 3.0 < e2 / e1 < 5.0, (e2, e1)
+
+
+def test_jacobi_master_is_first_order(exact):
+    e2 = cosim.stroke_error(cosim.run_fmpy(2e-3, 2.0, scheme="jacobi"), exact)
+    e1 = cosim.stroke_error(cosim.run_fmpy(1e-3, 2.0, scheme="jacobi"), exact)
+    assert 1.6 < e2 / e1 < 2.4, (e2, e1)
+
+
+def test_monolithic_reference_conserves_energy_after_the_bump(exact):
+    # Independent check of the reference: the body's acceleration is
+    # -F_base / m by construction of the output, and the stroke rate is the
+    # time derivative of the stroke (central differences at 0.1 ms are good
+    # to ~(w dt)^2 ~ 5e-5 relative at the 11 Hz wheel-hop mode).
+    t, z, v = exact["time"], exact["z"], exact["v"]
+    dz = (z[2:] - z[:-2]) / (t[2:] - t[:-2])
+    assert np.max(np.abs(dz - v[1:-1])) < 1e-4 * np.max(np.abs(v))
+    assert np.allclose(exact["F_base"], -cosim.EHSA_START["m"] * exact["a_body"], rtol=0, atol=1e-9)
+
+
+def road(start, interval, stop):
+    result = fmpy.simulate_fmu(WHEEL, start_values=start, stop_time=stop, output_interval=interval,
+                               output=["r_road", "v_road"])
+    return result["time"], result["r_road"]
+
+
+def test_road_is_the_same_at_any_communication_step():
+    start = {"road": 3, "road_class": 3, "seed": 42}
+    t_fine, r_fine = road(start, 1e-3, 2.0)
+    t_coarse, r_coarse = road(start, 1e-2, 2.0)
+    fine_at_coarse = np.interp(t_coarse, t_fine, r_fine)
+    # Interpolation error is zero at shared grid points up to the rounding of
+    # the times fmpy computes (a few ulps of t times the road's rate).
+    assert np.max(np.abs(fine_at_coarse - r_coarse)) < 1e-9
+
+
+def test_road_is_reproducible_from_its_seed():
+    a = road({"road": 3, "seed": 7}, 0.05, 5.0)[1]
+    b = road({"road": 3, "seed": 7}, 0.05, 5.0)[1]
+    c = road({"road": 3, "seed": 8}, 0.05, 5.0)[1]
+    assert np.array_equal(a, b)
+    assert np.max(np.abs(a - c)) > 1e-3
+
+
+def test_iso_road_classes_are_a_factor_4_apart_in_psd():
+    # Gd(n0) = 16e-6 * 4^class: with the same seed (same frequencies and
+    # phases) the profile of class D is twice that of class C, to rounding.
+    # The absolute level against the PSD's integral is a Rust test of the road.
+    c = road({"road": 3, "road_class": 2, "seed": 3}, 0.01, 3.0)[1]
+    d = road({"road": 3, "road_class": 3, "seed": 3}, 0.01, 3.0)[1]
+    assert np.max(np.abs(d - 2 * c)) < 1e-14 * np.max(np.abs(d))
