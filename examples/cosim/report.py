@@ -107,8 +107,7 @@ def road_power(long_time, step=1e-3, batches=10):
         # Skip the first 10 % (start from rest), then batch means for the statistical error.
         start = len(run["time"]) // 10
         t, e_load = run["time"][start:], run["E_load"][start:]
-        ehsa_damper = run["E_load"] * 0  # placeholder for shape
-        del ehsa_damper
+        # Load share of the damper's power, R_load / (R_int + R_load), R_int of Table 1.
         share = cosim.EHSA_START["R_load"] / (cosim.EHSA_START["R_load"] + 10.2)
         edges = np.linspace(0, len(t) - 1, batches + 1).astype(int)
         means = np.diff(e_load[edges]) / np.diff(t[edges])
