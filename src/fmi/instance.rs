@@ -737,12 +737,12 @@ impl<M: Model> Instance<M> {
         }
         self.model.do_step(current_point, step)?;
         // Parameters or inputs beyond the model's numerical range can make a
-        // step overflow: an error, never an fmi2OK with inf or NaN inside. The
-        // instance is then in the Error state, its values for debugging only.
-        match self.first_non_finite() {
-            Some((name, x)) => Err(format!("the step to t = {end}: {}", not_finite(name, x))),
-            None => Ok(()),
-        }
+        // step overflow: an error, never an fmi2OK with inf or NaN in the
+        // state. Checking the state only keeps the step cheap; an output that
+        // overflows from a finite state is refused when it is read.
+        self.model
+            .check_state()
+            .map_err(|why| format!("the step to t = {end} failed: {why}"))
     }
 
     pub fn status(&self, kind: StatusKind) -> Result<Status, Failure> {
