@@ -372,10 +372,15 @@ fn foreign_and_corrupt_states_are_refused() {
 
 #[test]
 fn two_instances_do_not_interfere() {
+    // The same step sequence (with its rounding) alone and interleaved.
     let solo_a = Fmu::ready(&[("m", 24.0)]);
-    solo_a.run(500, 1e-3);
     let solo_b = Fmu::ready(&[("m", 200.0), ("k", 10795.0), ("f", 1.12)]);
-    solo_b.run(500, 2e-3);
+    for i in 0..500 {
+        assert_eq!(solo_a.step(i as f64 * 1e-3, 1e-3), OK);
+    }
+    for i in 0..500 {
+        assert_eq!(solo_b.step(i as f64 * 2e-3, 2e-3), OK);
+    }
     let a = Fmu::ready(&[("m", 24.0)]);
     let b = Fmu::ready(&[("m", 200.0), ("k", 10795.0), ("f", 1.12)]);
     for i in 0..500 {

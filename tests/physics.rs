@@ -275,3 +275,23 @@ fn optimum_load_agrees_with_a_scan() {
         .fold(1.0_f64, |b, r| if power(r) > power(b) { r } else { b });
     assert!((scan / best - 1.0).abs() < 1e-3, "{scan} vs {best}");
 }
+
+#[test]
+fn nearly_equal_steps_at_large_times_stay_exact() {
+    // Steps within 1e-8 of the cached one share its discretisation and take
+    // the remainder by Taylor expansion: alternating 1 ms and 1 ms + 5 ps at
+    // t = 1000 s must still match the closed form (6e-10 of the amplitude is
+    // what constant steps reach there: the phase w t ~ 4e4 rad carries
+    // ~1e-11 rad of rounding, amplified by the resonance).
+    let p = headline();
+    let t0 = 1000.0;
+    let exact = SineResponse::from_state(&p, 490.0, t0, 0.0, 0.0);
+    let mut h = Harvester::new(p, Inputs::PAPER, t0);
+    for i in 0..2000 {
+        h.step(if i % 2 == 0 { 1e-3 } else { 1e-3 + 5e-12 });
+    }
+    let (z, v) = exact.state(h.time);
+    let amplitude = exact.steady_amplitude();
+    assert!((h.z - z).abs() < 1e-8 * amplitude, "{} vs {z}", h.z);
+    assert!((h.v - v).abs() < 1e-8 * amplitude * p.excitation_pulsation());
+}

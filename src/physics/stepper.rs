@@ -97,11 +97,13 @@ impl Discretisation {
     }
 }
 
-/// Two step sizes that differ by the rounding of `t_next - t` near `time`
-/// (a few ulps of the time) share one discretisation: the state then moves by
-/// about `w * 1e-13` relative, far below the 1e-10 the model promises.
-fn same_step(a: f64, b: f64, time: f64) -> bool {
-    (a - b).abs() <= 64.0 * f64::EPSILON * time.abs().max(a.abs())
+/// Step sizes within 1e-8 of each other (relative) share one discretisation:
+/// importers' `t_next - t` differ by the rounding of the time, and
+/// [`Harvester::step`] integrates the small remainder by Taylor expansion.
+const SHARED_STEP: f64 = 1e-8;
+
+fn same_step(a: f64, b: f64) -> bool {
+    (a - b).abs() <= SHARED_STEP * b.abs()
 }
 
 fn dot(a: &[f64; N], b: &[f64; N]) -> f64 {
@@ -158,10 +160,11 @@ impl Harvester {
     }
 
     /// Restarts the run at `start_time` from the initial conditions, keeping
-    /// parameters and inputs.
+    /// parameters, inputs and the input derivatives set for the first step.
     pub fn restart(&mut self, start_time: f64) {
         *self = Self {
             cache: self.cache.take(),
+            input_rates: self.input_rates,
             ..Self::new(self.params, self.inputs, start_time)
         };
     }
@@ -195,7 +198,7 @@ impl Harvester {
 
     fn discretisation(&mut self, h: f64) -> &Discretisation {
         let step = match self.basis_step {
-            Some(b) if same_step(b, h, self.time) => b,
+            Some(b) if same_step(b, h) => b,
             _ => h,
         };
         self.basis_step = Some(step);
@@ -222,9 +225,30 @@ impl Harvester {
             self.params.internal_power_gain(self.inputs.r_load),
         );
         let d = self.discretisation(h);
-        let z = dot(&d.zv[0], &xi);
-        let v = dot(&d.zv[1], &xi);
-        let v_squared: f64 = (0..N).map(|i| xi[i] * dot(&d.gram[i], &xi)).sum();
+        let mut z = dot(&d.zv[0], &xi);
+        let mut v = dot(&d.zv[1], &xi);
+        let mut v_squared: f64 = (0..N).map(|i| xi[i] * dot(&d.gram[i], &xi)).sum();
+        let (basis, remainder) = (d.step, h - d.step);
+        if remainder != 0.0 {
+            // The last |remainder| <= 1e-8 h by Taylor expansion to second
+            // order: the third-order term is below 1e-24 of the state.
+            let p = &self.params;
+            let (w, m_eq, c_eq) = (
+                p.excitation_pulsation(),
+                p.equivalent_mass(),
+                p.damping(self.inputs.r_load),
+            );
+            let (s, c) = (w * (self.time + basis)).sin_cos();
+            let base = a + basis * (a1 + 0.5 * basis * a2);
+            let base_rate = a1 + basis * a2;
+            let force = p.m * p.amplitude * w * w;
+            let acceleration = (-p.k * z - c_eq * v + force * s - p.m * base) / m_eq;
+            let jerk = (-p.k * v - c_eq * acceleration + force * w * c - p.m * base_rate) / m_eq;
+            let r = remainder;
+            v_squared += r * v * (v + r * acceleration);
+            z += r * (v + 0.5 * r * acceleration);
+            v += r * (acceleration + 0.5 * r * jerk);
+        }
         self.z = z;
         self.v = v;
         self.e_load += g_load * v_squared;
