@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 source build/venv.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
+cargo clippy --example quarter_car_road --no-default-features --features quarter-car-fmu --quiet -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 cargo fmu
 cargo test --workspace
