@@ -11,18 +11,21 @@ pub fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// A settable variable's start value and accepted values, as text ("" for others).
+fn start_and_accepted<S: Copy>(v: &super::Variable<S>) -> (String, String) {
+    match v.start {
+        Some(start) => (format!("{start}"), v.validity.describe()),
+        None => (String::new(), String::new()),
+    }
+}
+
 /// The page: `body_html` (the model's own text) followed by the variable
 /// table and the FMU's capabilities.
 pub fn html<M: Model>(body_html: &str) -> String {
     let info = M::INFO;
     let mut rows = String::new();
     for (vr, v) in M::variables().iter().enumerate() {
-        let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
-        let valid = if v.start.is_some() {
-            v.validity.describe()
-        } else {
-            String::new()
-        };
+        let (start, valid) = start_and_accepted(v);
         rows += &format!(
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{start}</td><td>{valid}</td><td>{}</td></tr>\n",
             escape(v.name),
@@ -76,12 +79,7 @@ pub fn markdown<M: Model>() -> String {
         "| name | vr | causality | unit | start | accepted | description |\n|---|---|---|---|---|---|---|\n",
     );
     for (vr, v) in M::variables().iter().enumerate() {
-        let start = v.start.map(|s| format!("{s}")).unwrap_or_default();
-        let valid = if v.start.is_some() {
-            v.validity.describe()
-        } else {
-            String::new()
-        };
+        let (start, valid) = start_and_accepted(v);
         let causality = match v.causality {
             super::Causality::Input => format!("input ({})", v.variability.as_str()),
             other => other.as_str().to_owned(),

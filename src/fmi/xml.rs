@@ -145,25 +145,16 @@ struct ScalarVariable {
     #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
     initial: Option<&'static str>,
     #[serde(rename = "Real", skip_serializing_if = "Option::is_none")]
-    real: Option<Real>,
+    real: Option<TypeAttributes>,
     #[serde(rename = "Integer", skip_serializing_if = "Option::is_none")]
-    integer: Option<Integer>,
+    integer: Option<TypeAttributes>,
 }
 
+/// The attributes of a `<Real>` or `<Integer>` (which has no unit).
 #[derive(Serialize)]
-struct Integer {
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<String>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<String>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<String>,
-}
-
-#[derive(Serialize)]
-struct Real {
-    #[serde(rename = "@unit")]
-    unit: &'static str,
+struct TypeAttributes {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<String>,
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
@@ -229,6 +220,12 @@ fn render<M: Model>(guid: String) -> String {
             } else {
                 (None, None)
             };
+            let attributes = |unit| TypeAttributes {
+                unit,
+                start: v.start.map(number),
+                min: min.map(number),
+                max: max.map(number),
+            };
             ScalarVariable {
                 name: v.name,
                 value_reference: vr,
@@ -236,17 +233,8 @@ fn render<M: Model>(guid: String) -> String {
                 causality: v.causality.as_str(),
                 variability: v.variability.as_str(),
                 initial: v.writes_initial().then(|| v.initial().as_str()),
-                real: (v.ty == Type::Real).then(|| Real {
-                    unit: v.unit,
-                    start: v.start.map(number),
-                    min: min.map(number),
-                    max: max.map(number),
-                }),
-                integer: (v.ty == Type::Integer).then(|| Integer {
-                    start: v.start.map(number),
-                    min: min.map(number),
-                    max: max.map(number),
-                }),
+                real: (v.ty == Type::Real).then(|| attributes(Some(v.unit))),
+                integer: (v.ty == Type::Integer).then(|| attributes(None)),
             }
         })
         .collect();
