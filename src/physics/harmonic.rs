@@ -33,6 +33,19 @@ fn matrix(rows: &[Vec<f64>]) -> DMatrix<f64> {
     DMatrix::from_fn(rows.len(), rows.len(), |i, j| rows[i][j])
 }
 
+/// `exp(a t)`, or NaN where the exponent is not finite or too large for
+/// scaling and squaring (nalgebra's would square up to 2^64 times): the
+/// caller's state check then refuses the step.
+fn exp(a: &DMatrix<f64>, t: f64) -> DMatrix<f64> {
+    let scaled = a * t;
+    let norm = scaled.iter().map(|x| x.abs()).fold(0.0, f64::max) * scaled.nrows() as f64;
+    if norm.is_finite() && norm < 1e50 {
+        scaled.exp()
+    } else {
+        DMatrix::from_element(a.nrows(), a.ncols(), f64::NAN)
+    }
+}
+
 /// A force `f0 + f1 (t - t0)`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LinearForce {
@@ -152,7 +165,7 @@ impl HarmonicSystem {
         match &self.cached {
             Some((h, phi)) if *h == dt => phi.clone(),
             _ => {
-                let phi = (&self.a * dt).exp();
+                let phi = exp(&self.a, dt);
                 self.cached = Some((dt, phi.clone()));
                 phi
             }

@@ -56,6 +56,12 @@ fn discretise(m: &Mat, h: f64) -> (Mat, Mat) {
         h0 *= 0.5;
         doublings += 1;
     }
+    if !(norm * h0 <= 0.5 && m.iter().all(|x| x.is_finite())) {
+        // Beyond what 2^200 halvings bring into range, or not a number: no
+        // exponential to take (nalgebra's would square up to 2^64 times). NaN
+        // says so, and the FMU refuses the step.
+        return (Mat::from_element(f64::NAN), Mat::from_element(f64::NAN));
+    }
     let mut block = Mat2::zeros();
     block.fixed_view_mut::<N, N>(0, 0).copy_from(&(-m.transpose() * h0));
     block[(1, N + 1)] = h0; // Q = e_v e_v^T, v is state 1
