@@ -318,9 +318,12 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Logs an error and enters the Error state (Fatal stays Fatal).
+    /// Logs an error and enters the Error state (Fatal stays Fatal). An error
+    /// reaches the logger whatever fmi2SetDebugLogging switched off: fmi2Error
+    /// means that the logger was called with the reason (FMI 2.0 section
+    /// 2.1.3), and a run that fails must say why.
     pub fn fail(&mut self, message: &str) {
-        self.log(Status::Error, CATEGORY_ERROR, message);
+        (self.logger)(Status::Error, LOG_CATEGORIES[CATEGORY_ERROR].0, message);
         if self.state != State::Fatal {
             self.state = State::Error;
         }
