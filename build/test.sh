@@ -10,4 +10,5 @@ cargo clippy --example quarter_car_road --no-default-features --features quarter
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 cargo fmu
 cargo test --workspace
+FUZZ_SECONDS=15 bash fuzz/smoke.sh
 python -m pytest tests/python

@@ -187,3 +187,91 @@ pub fn null<T>() -> *const T {
 pub fn cstr_ptr(s: &CStr) -> *const c_char {
     s.as_ptr()
 }
+
+/// The FMI states an instance of this FMU can be in. It never returns
+/// fmi2Discard, fmi2Pending or fmi2Fatal, so the standard's stepFailed,
+/// stepInProgress, stepCanceled and fatal are unreachable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reached {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Error,
+}
+
+impl Reached {
+    pub const ALL: [Reached; 5] = [
+        Reached::Instantiated,
+        Reached::InitializationMode,
+        Reached::StepComplete,
+        Reached::Terminated,
+        Reached::Error,
+    ];
+}
+
+impl Fmu {
+    /// A fresh instance driven into `state` by the standard's calls, with
+    /// values worth comparing (a non-default parameter and, once stepping,
+    /// ten steps of history).
+    pub fn driven_to(state: Reached) -> Self {
+        let fmu = Self::instantiate("driven");
+        assert_eq!(fmu.set("R_load", 120.0), OK);
+        if state == Reached::Instantiated {
+            return fmu;
+        }
+        assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
+        if state == Reached::InitializationMode {
+            return fmu;
+        }
+        assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+        fmu.run(10, 1e-3);
+        match state {
+            Reached::Terminated => assert_eq!(unsafe { fmi2Terminate(fmu.c) }, OK),
+            // A refused call, of the model's own rules: a fixed parameter
+            // after initialization.
+            Reached::Error => assert_eq!(fmu.set("m", 30.0), ERROR),
+            _ => {}
+        }
+        fmu.log.clear();
+        fmu
+    }
+
+    /// Every value of the instance, whatever its FMI state: its FMU state,
+    /// serialized, less the one byte that holds the FMI state (see
+    /// [`fmi_state_offset`]). Two instances have equal `values()` exactly when
+    /// all their parameters, inputs, input derivatives, time and internal
+    /// state are equal to the bit.
+    pub fn values(&self) -> Vec<u8> {
+        let mut values = self.serialized_now();
+        values.remove(fmi_state_offset(&values));
+        values
+    }
+
+    /// The byte of the serialized FMU state that holds the FMI state.
+    pub fn fmi_state_byte(&self) -> u8 {
+        let bytes = self.serialized_now();
+        bytes[fmi_state_offset(&bytes)]
+    }
+
+    /// The FMU state now, serialized (fmi2GetFMUstate is allowed in every
+    /// state this FMU reaches).
+    pub fn serialized_now(&self) -> Vec<u8> {
+        let mut s = self.state();
+        let bytes = self.serialize(s);
+        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
+        bytes
+    }
+}
+
+/// Where a serialized FMU state holds its FMI state: the state machine's enum
+/// index (one byte), right after the header's GUID.
+pub fn fmi_state_offset(serialized: &[u8]) -> usize {
+    let guid = ExportedModel::guid().as_bytes();
+    serialized
+        .windows(guid.len())
+        .position(|w| w == guid)
+        .expect("the serialized state names its GUID")
+        + guid.len()
+}

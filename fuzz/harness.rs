@@ -1,0 +1,792 @@
+// The decoding and the checks of the fuzz targets, in one file that both
+// `fuzz/fuzz_targets/*.rs` and `tests/fuzz_regressions.rs` include!, so that a
+// normal `cargo test` replays the inputs in fuzz/regressions/ exactly as the
+// fuzzer ran them. Everything goes through the exported C functions, as an
+// importer calls them.
+//
+// - `deserialize_state(data)`: fmi2DeSerializeFMUstate on arbitrary bytes
+//   (raw, or a valid serialized state with edits), then fmi2SetFMUstate of what
+//   deserializes, a step and fmi2GetReal: no panic, no crash, no non-finite
+//   output.
+// - `call_sequence(data)`: the bytes decode to a sequence of calls with
+//   arbitrary arguments on up to three instances. After every call: the status
+//   is fmi2OK or fmi2Error; an fmi2Error on a live instance is logged with the
+//   function's name; no panic was caught inside (no "internal error"); a
+//   refused call changed no value of the instance; every Real handed out by an
+//   fmi2OK call is finite.
+
+use ballscrew_ehsa::ExportedModel;
+use ballscrew_ehsa::fmi::Model;
+use ballscrew_ehsa::fmi::ffi::exports::*;
+use ballscrew_ehsa::fmi::ffi::{
+    fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2FMUstate, fmi2Integer, fmi2Real,
+    fmi2Status, fmi2String,
+};
+use std::cell::RefCell;
+use std::ffi::{CStr, CString, c_char, c_void};
+use std::ptr;
+
+const FMI_OK: fmi2Status = 0;
+const FMI_ERROR: fmi2Status = 3;
+
+/// Reads the fuzz input front to back; past its end every read is zero.
+struct Reader<'a> {
+    data: &'a [u8],
+}
+
+impl Reader<'_> {
+    fn is_empty(&self) -> bool {
+        self.data.is_empty()
+    }
+
+    fn u8(&mut self) -> u8 {
+        match self.data.split_first() {
+            Some((&b, rest)) => {
+                self.data = rest;
+                b
+            }
+            None => 0,
+        }
+    }
+
+    fn bytes<const N: usize>(&mut self) -> [u8; N] {
+        std::array::from_fn(|_| self.u8())
+    }
+
+    fn u16(&mut self) -> u16 {
+        u16::from_le_bytes(self.bytes())
+    }
+
+    fn u32(&mut self) -> u32 {
+        u32::from_le_bytes(self.bytes())
+    }
+
+    fn bool(&mut self) -> bool {
+        self.u8() & 1 == 1
+    }
+
+    /// Up to `max` bytes, taken as they are.
+    fn take(&mut self, max: usize) -> &[u8] {
+        let n = (self.u16() as usize).min(max).min(self.data.len());
+        let (head, rest) = self.data.split_at(n);
+        self.data = rest;
+        head
+    }
+
+    /// A Real: mostly the values that break things, or any bit pattern.
+    fn f64(&mut self) -> f64 {
+        const SPECIAL: [f64; 20] = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e-3,
+            0.1,
+            490.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            5e-324,
+            1e-300,
+            1e300,
+            1e100,
+            1e30,
+            f64::EPSILON,
+            20.0,
+        ];
+        match self.u8() {
+            k if (k as usize) < SPECIAL.len() => SPECIAL[k as usize],
+            k if k < 160 => f64::from(self.u16() as i16) / 64.0,
+            k if k < 200 => 10f64.powi(i32::from(self.u8() as i8) / 4) * if k & 1 == 0 { 1.0 } else { -1.0 },
+            _ => f64::from_le_bytes(self.bytes()),
+        }
+    }
+
+    /// A value reference: mostly a variable of the table, sometimes not.
+    fn vr(&mut self) -> u32 {
+        let n = ExportedModel::variables().len() as u32;
+        match self.u8() {
+            250 => u32::MAX,
+            251..=255 => self.u32(),
+            k => u32::from(k) % (n + 3),
+        }
+    }
+}
+
+/// What the FMU's logger received: (status, category, message).
+#[derive(Default)]
+struct Log {
+    entries: RefCell<Vec<(fmi2Status, String, String)>>,
+}
+
+/// The logger, declared with the one variadic argument the FMU passes (the
+/// message for its "%s" format); on x86-64 and AArch64 Linux a variadic call
+/// reaches such a function intact.
+unsafe extern "C" fn record(
+    env: fmi2ComponentEnvironment,
+    name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    format: fmi2String,
+    message: fmi2String,
+) {
+    let text = |p: fmi2String| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    assert!(!name.is_null() && !category.is_null() && !message.is_null());
+    assert_eq!(text(format), "%s", "a message must go through a %s format");
+    let log = unsafe { &*(env as *const Log) };
+    log.entries.borrow_mut().push((status, text(category), text(message)));
+}
+
+fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    type Exact =
+        unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
+    // SAFETY: see `record`.
+    let logger = unsafe { std::mem::transmute::<Exact, unsafe extern "C" fn(_, _, _, _, _, ...)>(record) };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: log as *const Log as *mut c_void,
+    }
+}
+
+fn guid() -> CString {
+    CString::new(ExportedModel::guid()).expect("no NUL in the GUID")
+}
+
+/// One instance with its log and the FMU states it handed out.
+struct Slave {
+    c: fmi2Component,
+    log: Box<Log>,
+    states: Vec<fmi2FMUstate>,
+    /// The last serialized state, for fmi2DeSerializeFMUstate.
+    serialized: Vec<u8>,
+}
+
+impl Slave {
+    fn new(fmu_type: i32, guid: &CStr, resources: Option<&CStr>, logging_on: bool) -> Option<Self> {
+        let log = Box::new(Log::default());
+        let functions = callbacks(&log);
+        let c = unsafe {
+            fmi2Instantiate(
+                c"fuzz".as_ptr(),
+                fmu_type,
+                guid.as_ptr(),
+                resources.map_or(ptr::null(), CStr::as_ptr),
+                &functions,
+                0,
+                fmi2Boolean::from(logging_on),
+            )
+        };
+        if c.is_null() {
+            let entries = log.entries.borrow();
+            assert!(
+                entries
+                    .iter()
+                    .any(|(s, _, m)| *s == FMI_ERROR && m.starts_with("fmi2Instantiate")),
+                "a refused fmi2Instantiate is logged: {:?}",
+                entries
+            );
+            return None;
+        }
+        Some(Self {
+            c,
+            log,
+            states: Vec::new(),
+            serialized: Vec::new(),
+        })
+    }
+
+    /// Instantiated and initialized with the start values, at t = 0.
+    fn ready() -> Self {
+        let slave = Self::new(1, &guid(), None, false).expect("instantiates");
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(slave.c, 0, 0.0, 0.0, 0, 0.0), FMI_OK);
+            assert_eq!(fmi2EnterInitializationMode(slave.c), FMI_OK);
+            assert_eq!(fmi2ExitInitializationMode(slave.c), FMI_OK);
+        }
+        slave
+    }
+
+    /// The FMU's time when it can say (fmi2GetRealStatus), else 0.
+    fn time(&self) -> f64 {
+        let mut t = 0.0;
+        match unsafe { fmi2GetRealStatus(self.c, 2, &mut t) } {
+            FMI_OK => t,
+            _ => 0.0,
+        }
+    }
+
+    /// Every value of the instance, independent of its FMI state: its FMU
+    /// state serialized, without the byte that holds the FMI state (the
+    /// enum's index right after the header's GUID). None where
+    /// fmi2GetFMUstate is not allowed.
+    fn values(&self) -> Option<Vec<u8>> {
+        let mut s: fmi2FMUstate = ptr::null_mut();
+        if unsafe { fmi2GetFMUstate(self.c, &mut s) } != FMI_OK {
+            return None;
+        }
+        let bytes = serialize(self.c, s).expect("a state just taken serializes");
+        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, FMI_OK);
+        let guid = ExportedModel::guid().as_bytes();
+        let at = bytes
+            .windows(guid.len())
+            .position(|w| w == guid)
+            .expect("the serialized state names its GUID")
+            + guid.len();
+        let mut values = bytes;
+        values.remove(at);
+        Some(values)
+    }
+
+    fn log_len(&self) -> usize {
+        self.log.entries.borrow().len()
+    }
+
+    /// Checks what the log got since `from` after a call of `name` that
+    /// returned `status`.
+    fn check_log(&self, from: usize, name: &str, status: fmi2Status) {
+        let entries = self.log.entries.borrow();
+        let new = &entries[from.min(entries.len())..];
+        for (s, category, message) in new {
+            assert!(
+                !message.contains("internal error"),
+                "{name}: a panic was caught inside the FMU: {message}"
+            );
+            if *s == FMI_ERROR {
+                assert_eq!(category, "logStatusError");
+            }
+        }
+        if status == FMI_ERROR {
+            assert!(
+                new.iter().any(|(s, _, m)| *s == FMI_ERROR && m.starts_with(name)),
+                "{name} returned fmi2Error without a log message naming it: {new:?}"
+            );
+        }
+    }
+
+    fn free(mut self) {
+        // fmi2FreeInstance frees the instance's FMU states too; free some
+        // explicitly first.
+        for mut s in self.states.drain(..).step_by(2) {
+            unsafe { fmi2FreeFMUstate(self.c, &mut s) };
+        }
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Option<Vec<u8>> {
+    let mut size = 0;
+    if unsafe { fmi2SerializedFMUstateSize(c, s, &mut size) } != FMI_OK {
+        return None;
+    }
+    let mut bytes = vec![0u8; size];
+    let status = unsafe { fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr().cast(), size) };
+    (status == FMI_OK).then_some(bytes)
+}
+
+fn all_vrs() -> Vec<u32> {
+    (0..ExportedModel::variables().len() as u32).collect()
+}
+
+/// fmi2GetReal of every variable: fmi2OK with every value finite, or
+/// fmi2Error (for the state, or naming a value that is not finite).
+fn check_outputs(c: fmi2Component) -> fmi2Status {
+    let vrs = all_vrs();
+    let mut values = vec![0.0; vrs.len()];
+    let status = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+    if status == FMI_OK {
+        assert!(
+            values.iter().all(|x| x.is_finite()),
+            "fmi2GetReal said fmi2OK: {values:?}"
+        );
+    }
+    status
+}
+
+/// Target (a): fmi2DeSerializeFMUstate on arbitrary bytes.
+///
+/// First byte even: the rest is the serialized state as it is. Odd: a valid
+/// state is made (bits 1-3 pick the scenario) and the rest edits its bytes.
+pub fn deserialize_state(data: &[u8]) {
+    let mut input = Reader { data };
+    let mode = input.u8();
+    let slave = Slave::ready();
+    let bytes = if mode & 1 == 0 {
+        input.data.to_vec()
+    } else {
+        let mut bytes = valid_state(mode >> 1, &mut input);
+        while !input.is_empty() && !bytes.is_empty() {
+            let at = input.u16() as usize % bytes.len();
+            match input.u8() % 6 {
+                0 => bytes[at] = input.u8(),
+                1 => bytes[at] ^= 1 << (input.u8() % 8),
+                2 => {
+                    let x = input.f64().to_le_bytes();
+                    let end = (at + 8).min(bytes.len());
+                    bytes[at..end].copy_from_slice(&x[..end - at]);
+                }
+                3 => bytes.insert(at, input.u8()),
+                4 => {
+                    bytes.remove(at);
+                }
+                _ => bytes.truncate(at),
+            }
+        }
+        bytes
+    };
+    let from = slave.log_len();
+    let mut s: fmi2FMUstate = ptr::null_mut();
+    let status = unsafe { fmi2DeSerializeFMUstate(slave.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
+    assert!(status == FMI_OK || status == FMI_ERROR, "status {status}");
+    slave.check_log(from, "fmi2DeSerializeFMUstate", status);
+    if status == FMI_OK {
+        // What deserializes is a state this FMU can be in, with valid values.
+        assert!(!s.is_null());
+        assert_eq!(unsafe { fmi2SetFMUstate(slave.c, s) }, FMI_OK);
+        // It serializes back to a fixed point.
+        let again = serialize(slave.c, s).expect("a deserialized state serializes");
+        let mut t: fmi2FMUstate = ptr::null_mut();
+        assert_eq!(
+            unsafe { fmi2DeSerializeFMUstate(slave.c, again.as_ptr().cast(), again.len(), &mut t) },
+            FMI_OK
+        );
+        assert_eq!(serialize(slave.c, t).as_deref(), Some(&again[..]));
+        let time = slave.time();
+        let from = slave.log_len();
+        let status = unsafe { fmi2DoStep(slave.c, time, 1e-3, 0) };
+        slave.check_log(from, "fmi2DoStep", status);
+        // The step checks the state; an output that overflows from a finite
+        // state (extreme values, each valid) is refused when it is read.
+        let from = slave.log_len();
+        let status = check_outputs(slave.c);
+        slave.check_log(from, "fmi2GetReal", status);
+    }
+    slave.free();
+}
+
+/// A valid serialized state: `scenario` picks the FMI state and history.
+fn valid_state(scenario: u8, input: &mut Reader) -> Vec<u8> {
+    let slave = Slave::new(1, &guid(), None, false).expect("instantiates");
+    let c = slave.c;
+    unsafe {
+        match scenario % 6 {
+            0 => {}
+            1 => {
+                fmi2EnterInitializationMode(c);
+            }
+            2..=4 => {
+                fmi2EnterInitializationMode(c);
+                fmi2ExitInitializationMode(c);
+                let n = input.u8() % 8;
+                let h = [1e-3, 0.1, 0.37][usize::from(input.u8() % 3)];
+                for i in 0..n {
+                    fmi2DoStep(c, f64::from(i) * h, h, 1);
+                }
+                if scenario % 6 == 3 {
+                    let (vr, order, value) = (19, 1, 2.5);
+                    fmi2SetRealInputDerivatives(c, &vr, 1, &order, &value);
+                }
+                if scenario % 6 == 4 {
+                    fmi2Terminate(c);
+                }
+            }
+            _ => {
+                fmi2DoStep(c, 0.0, 1.0, 1); // refused: the Error state
+            }
+        }
+    }
+    let mut s: fmi2FMUstate = ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(c, &mut s) }, FMI_OK);
+    let bytes = serialize(c, s).expect("serializes");
+    slave.free();
+    bytes
+}
+
+/// Target (b): a random sequence of calls with random arguments.
+pub fn call_sequence(data: &[u8]) {
+    let mut input = Reader { data };
+    let mut slaves: Vec<Slave> = Vec::new();
+    let mut calls = 0;
+    while !input.is_empty() && calls < 200 {
+        calls += 1;
+        let op = input.u8();
+        if op < 8 || slaves.is_empty() {
+            instantiate(&mut input, &mut slaves);
+            continue;
+        }
+        let index = usize::from(input.u8()) % slaves.len();
+        if op < 12 {
+            slaves.swap_remove(index).free();
+            continue;
+        }
+        call(op, &mut input, &mut slaves[index]);
+    }
+    for slave in slaves {
+        slave.free();
+    }
+}
+
+fn instantiate(input: &mut Reader, slaves: &mut Vec<Slave>) {
+    if slaves.len() >= 3 {
+        return;
+    }
+    let fmu_type = match input.u8() % 8 {
+        0 => 0,
+        1 => i32::from_le_bytes(input.bytes()),
+        _ => 1,
+    };
+    let guid = match input.u8() % 8 {
+        0 => c"{00000000-0000-0000-0000-000000000000}".to_owned(),
+        1 => c"".to_owned(),
+        _ => guid(),
+    };
+    let resources = match input.u8() % 4 {
+        0 => Some(c"file:///tmp/resources".to_owned()),
+        1 => Some(c"not a uri".to_owned()),
+        2 => Some(CString::new(input.take(16).iter().map(|&b| b.max(1)).collect::<Vec<u8>>()).unwrap()),
+        _ => None,
+    };
+    let logging_on = input.bool();
+    if let Some(slave) = Slave::new(fmu_type, &guid, resources.as_deref(), logging_on) {
+        slaves.push(slave);
+    }
+}
+
+/// A count and the arrays of a get or set call: the arrays may be NULL.
+struct Arrays {
+    n: usize,
+    vrs: Vec<u32>,
+    null_vrs: bool,
+    null_values: bool,
+}
+
+fn arrays(input: &mut Reader) -> Arrays {
+    let n = usize::from(input.u8() % 6);
+    let flags = input.u8();
+    Arrays {
+        n,
+        vrs: (0..n).map(|_| input.vr()).collect(),
+        null_vrs: flags % 16 == 1,
+        null_values: flags % 16 == 2,
+    }
+}
+
+impl Arrays {
+    fn vr_ptr(&self) -> *const u32 {
+        if self.null_vrs { ptr::null() } else { self.vrs.as_ptr() }
+    }
+
+    fn ptr<T>(&self, values: &[T]) -> *const T {
+        if self.null_values { ptr::null() } else { values.as_ptr() }
+    }
+
+    fn mut_ptr<T>(&self, values: &mut [T]) -> *mut T {
+        if self.null_values {
+            ptr::null_mut()
+        } else {
+            values.as_mut_ptr()
+        }
+    }
+}
+
+/// One call on `slave`; `op` picks the function.
+fn call(op: u8, input: &mut Reader, slave: &mut Slave) {
+    let c = slave.c;
+    let before = slave.values();
+    let from = slave.log_len();
+    let mut reals_out: Vec<fmi2Real> = Vec::new();
+    let (name, status) = unsafe {
+        match op % 24 {
+            0 => {
+                let categories = [
+                    c"logCalls".as_ptr(),
+                    c"logStatusError".as_ptr(),
+                    c"nonsense".as_ptr(),
+                    ptr::null(),
+                ];
+                let n = usize::from(input.u8() % 5);
+                let chosen: Vec<*const c_char> = (0..n).map(|_| categories[usize::from(input.u8() % 4)]).collect();
+                let status = fmi2SetDebugLogging(c, fmi2Boolean::from(input.bool()), n, chosen.as_ptr());
+                ("fmi2SetDebugLogging", status)
+            }
+            1 => {
+                let (tol_defined, tol, start, stop_defined, stop) = (
+                    input.u8() as i32 % 3,
+                    input.f64(),
+                    input.f64(),
+                    input.u8() as i32 % 3,
+                    input.f64(),
+                );
+                let status = fmi2SetupExperiment(c, tol_defined, tol, start, stop_defined, stop);
+                ("fmi2SetupExperiment", status)
+            }
+            2 => ("fmi2EnterInitializationMode", fmi2EnterInitializationMode(c)),
+            3 => ("fmi2ExitInitializationMode", fmi2ExitInitializationMode(c)),
+            4 => ("fmi2Terminate", fmi2Terminate(c)),
+            5 => ("fmi2Reset", fmi2Reset(c)),
+            6 => ("fmi2CancelStep", fmi2CancelStep(c)),
+            7 => {
+                let a = arrays(input);
+                reals_out = vec![f64::NAN; a.n];
+                let status = fmi2GetReal(c, a.vr_ptr(), a.n, a.mut_ptr(&mut reals_out));
+                if a.null_values {
+                    reals_out.clear();
+                }
+                ("fmi2GetReal", status)
+            }
+            8 | 9 => {
+                let a = arrays(input);
+                let values: Vec<f64> = (0..a.n).map(|_| input.f64()).collect();
+                ("fmi2SetReal", fmi2SetReal(c, a.vr_ptr(), a.n, a.ptr(&values)))
+            }
+            10 => {
+                let a = arrays(input);
+                let mut values = vec![0; a.n];
+                (
+                    "fmi2GetInteger",
+                    fmi2GetInteger(c, a.vr_ptr(), a.n, a.mut_ptr(&mut values)),
+                )
+            }
+            11 => {
+                let a = arrays(input);
+                let values: Vec<fmi2Integer> = (0..a.n).map(|_| i32::from_le_bytes(input.bytes())).collect();
+                ("fmi2SetInteger", fmi2SetInteger(c, a.vr_ptr(), a.n, a.ptr(&values)))
+            }
+            12 => {
+                let a = arrays(input);
+                let mut values = vec![0; a.n];
+                if input.bool() {
+                    (
+                        "fmi2GetBoolean",
+                        fmi2GetBoolean(c, a.vr_ptr(), a.n, a.mut_ptr(&mut values)),
+                    )
+                } else {
+                    let values: Vec<fmi2Boolean> = (0..a.n).map(|_| i32::from(input.u8())).collect();
+                    ("fmi2SetBoolean", fmi2SetBoolean(c, a.vr_ptr(), a.n, a.ptr(&values)))
+                }
+            }
+            13 => {
+                let a = arrays(input);
+                if input.bool() {
+                    let mut values: Vec<fmi2String> = vec![ptr::null(); a.n];
+                    (
+                        "fmi2GetString",
+                        fmi2GetString(c, a.vr_ptr(), a.n, a.mut_ptr(&mut values)),
+                    )
+                } else {
+                    let values: Vec<fmi2String> = vec![c"text".as_ptr(); a.n];
+                    ("fmi2SetString", fmi2SetString(c, a.vr_ptr(), a.n, a.ptr(&values)))
+                }
+            }
+            14 => {
+                // Into a fresh slot, one of ours (updated in place) or NULL.
+                match input.u8() % 4 {
+                    0 => ("fmi2GetFMUstate", fmi2GetFMUstate(c, ptr::null_mut())),
+                    1 if !slave.states.is_empty() => {
+                        let i = usize::from(input.u8()) % slave.states.len();
+                        ("fmi2GetFMUstate", fmi2GetFMUstate(c, &mut slave.states[i]))
+                    }
+                    _ => {
+                        let mut s: fmi2FMUstate = ptr::null_mut();
+                        let status = fmi2GetFMUstate(c, &mut s);
+                        if status == FMI_OK {
+                            slave.states.push(s);
+                        }
+                        ("fmi2GetFMUstate", status)
+                    }
+                }
+            }
+            15 => ("fmi2SetFMUstate", fmi2SetFMUstate(c, pick_state(input, slave))),
+            16 => {
+                let status = if input.bool() || slave.states.is_empty() {
+                    fmi2FreeFMUstate(c, ptr::null_mut())
+                } else {
+                    let i = usize::from(input.u8()) % slave.states.len();
+                    let status = fmi2FreeFMUstate(c, &mut slave.states[i]);
+                    if status == FMI_OK {
+                        slave.states.swap_remove(i);
+                    }
+                    status
+                };
+                ("fmi2FreeFMUstate", status)
+            }
+            17 => {
+                let s = pick_state(input, slave);
+                let mut size = 0usize;
+                let size_status = fmi2SerializedFMUstateSize(c, s, &mut size);
+                if size_status != FMI_OK {
+                    ("fmi2SerializedFMUstateSize", size_status)
+                } else {
+                    // The right size, or one off.
+                    let n = match input.u8() % 4 {
+                        0 => size.saturating_sub(1),
+                        1 => size + 1,
+                        _ => size,
+                    };
+                    let mut bytes = vec![0u8; n];
+                    let null = input.u8().is_multiple_of(8);
+                    let out = if null {
+                        ptr::null_mut()
+                    } else {
+                        bytes.as_mut_ptr().cast()
+                    };
+                    let status = fmi2SerializeFMUstate(c, s, out, n);
+                    if status == FMI_OK {
+                        slave.serialized = bytes;
+                    }
+                    ("fmi2SerializeFMUstate", status)
+                }
+            }
+            18 => {
+                let mut bytes = slave.serialized.clone();
+                if input.bool() && !bytes.is_empty() {
+                    let at = input.u16() as usize % bytes.len();
+                    bytes[at] ^= input.u8();
+                } else if input.u8().is_multiple_of(4) {
+                    bytes = input.take(512).to_vec();
+                }
+                let mut s: fmi2FMUstate = ptr::null_mut();
+                let out = if input.u8().is_multiple_of(8) {
+                    ptr::null_mut()
+                } else {
+                    &mut s as *mut _
+                };
+                let status = fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), out);
+                if status == FMI_OK && !s.is_null() {
+                    slave.states.push(s);
+                }
+                ("fmi2DeSerializeFMUstate", status)
+            }
+            19 => {
+                let unknowns = arrays(input);
+                let knowns = arrays(input);
+                let seed: Vec<f64> = (0..knowns.n).map(|_| input.f64()).collect();
+                reals_out = vec![f64::NAN; unknowns.n];
+                let status = fmi2GetDirectionalDerivative(
+                    c,
+                    unknowns.vr_ptr(),
+                    unknowns.n,
+                    knowns.vr_ptr(),
+                    knowns.n,
+                    knowns.ptr(&seed),
+                    unknowns.mut_ptr(&mut reals_out),
+                );
+                if unknowns.null_values {
+                    reals_out.clear();
+                }
+                ("fmi2GetDirectionalDerivative", status)
+            }
+            20 => {
+                let a = arrays(input);
+                let orders: Vec<i32> = (0..a.n).map(|_| i32::from(input.u8() as i8)).collect();
+                let values: Vec<f64> = (0..a.n).map(|_| input.f64()).collect();
+                let status = fmi2SetRealInputDerivatives(c, a.vr_ptr(), a.n, orders.as_ptr(), a.ptr(&values));
+                ("fmi2SetRealInputDerivatives", status)
+            }
+            21 => {
+                let a = arrays(input);
+                let orders: Vec<i32> = (0..a.n).map(|_| i32::from(input.u8() as i8)).collect();
+                reals_out = vec![f64::NAN; a.n];
+                let status =
+                    fmi2GetRealOutputDerivatives(c, a.vr_ptr(), a.n, orders.as_ptr(), a.mut_ptr(&mut reals_out));
+                if a.null_values {
+                    reals_out.clear();
+                }
+                ("fmi2GetRealOutputDerivatives", status)
+            }
+            22 => {
+                // Mostly from the FMU's own time, as a master steps.
+                let time = slave.time();
+                let from_time = match input.u8() % 4 {
+                    0 => input.f64(),
+                    1 => time + input.f64() * 1e-14,
+                    _ => time,
+                };
+                let h = input.f64();
+                let status = fmi2DoStep(c, from_time, h, i32::from(input.u8() % 3));
+                ("fmi2DoStep", status)
+            }
+            _ => {
+                let kind = match input.u8() % 6 {
+                    5 => i32::from_le_bytes(input.bytes()),
+                    k => i32::from(k),
+                };
+                let null = input.u8().is_multiple_of(8);
+                match input.u8() % 5 {
+                    0 => {
+                        let mut v = 0;
+                        let out = if null { ptr::null_mut() } else { &mut v as *mut _ };
+                        ("fmi2GetStatus", fmi2GetStatus(c, kind, out))
+                    }
+                    1 => {
+                        let mut v: f64 = 0.0;
+                        let out = if null { ptr::null_mut() } else { &mut v as *mut _ };
+                        let status = fmi2GetRealStatus(c, kind, out);
+                        if status == FMI_OK {
+                            assert!(v.is_finite());
+                        }
+                        ("fmi2GetRealStatus", status)
+                    }
+                    2 => {
+                        let mut v = 0;
+                        let out = if null { ptr::null_mut() } else { &mut v as *mut _ };
+                        ("fmi2GetIntegerStatus", fmi2GetIntegerStatus(c, kind, out))
+                    }
+                    3 => {
+                        let mut v = 0;
+                        let out = if null { ptr::null_mut() } else { &mut v as *mut _ };
+                        ("fmi2GetBooleanStatus", fmi2GetBooleanStatus(c, kind, out))
+                    }
+                    _ => {
+                        let mut v: fmi2String = ptr::null();
+                        let out = if null { ptr::null_mut() } else { &mut v as *mut _ };
+                        ("fmi2GetStringStatus", fmi2GetStringStatus(c, kind, out))
+                    }
+                }
+            }
+        }
+    };
+    assert!(status == FMI_OK || status == FMI_ERROR, "{name} returned {status}");
+    slave.check_log(from, name, status);
+    if status == FMI_OK {
+        assert!(
+            reals_out.iter().all(|x| x.is_finite()),
+            "{name} said fmi2OK: {reals_out:?}"
+        );
+    }
+    // A refused call changes no value. A step the model could not take is
+    // the one exception: it is refused after the fact ("the step to t = ..."),
+    // and the Error state it leaves shows the values for debugging.
+    let after_the_fact = name == "fmi2DoStep"
+        && slave.log.entries.borrow()[from..]
+            .iter()
+            .any(|e| e.2.starts_with("fmi2DoStep: the step to t = "));
+    if status == FMI_ERROR
+        && !after_the_fact
+        && let Some(before) = before
+    {
+        assert_eq!(
+            Some(before),
+            slave.values(),
+            "{name} was refused but changed the instance"
+        );
+    }
+}
+
+/// An FMU state to pass: one of this instance's, NULL, or a foreign pointer.
+fn pick_state(input: &mut Reader, slave: &Slave) -> fmi2FMUstate {
+    thread_local! {
+        static FOREIGN: RefCell<[u64; 4]> = const { RefCell::new([0; 4]) };
+    }
+    match input.u8() % 8 {
+        0 => ptr::null_mut(),
+        1 => FOREIGN.with(|f| f.as_ptr().cast()),
+        _ if slave.states.is_empty() => ptr::null_mut(),
+        k => slave.states[usize::from(k) % slave.states.len()],
+    }
+}

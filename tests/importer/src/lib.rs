@@ -1,0 +1,1 @@
+//! Tests only: see tests/fmu_runner.rs.
