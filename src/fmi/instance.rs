@@ -435,24 +435,14 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The first Real variable whose value is not finite, read in chunks
-    /// through a stack buffer (no allocation: this runs after every step).
+    /// The first Real variable whose value is not finite (checked once, when
+    /// initialization ends).
     fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        let reals = || M::variables().iter().filter(|v| v.ty == Type::Real);
-        let mut buffer = [0.0; 64];
-        let mut done = 0;
-        loop {
-            let chunk = reals().skip(done).take(buffer.len());
-            let n = chunk.clone().count();
-            if n == 0 {
-                return None;
-            }
-            self.model.get_reals(&mut chunk.map(|v| v.slot), &mut buffer[..n]);
-            if let Some(i) = buffer[..n].iter().position(|x| !x.is_finite()) {
-                return reals().nth(done + i).map(|v| (v.name, buffer[i]));
-            }
-            done += n;
-        }
+        M::variables()
+            .iter()
+            .filter(|v| v.ty == Type::Real)
+            .map(|v| (v.name, self.model.get_real(v.slot)))
+            .find(|(_, x)| !x.is_finite())
     }
 
     /// Checks every value first, so that a refused call applies none.
