@@ -116,47 +116,7 @@ impl Reader<'_> {
     }
 }
 
-/// What the FMU's logger received: (status, category, message).
-#[derive(Default)]
-struct Log {
-    entries: RefCell<Vec<(fmi2Status, String, String)>>,
-}
-
-/// The logger, declared with the one variadic argument the FMU passes (the
-/// message for its "%s" format); on x86-64 and AArch64 Linux a variadic call
-/// reaches such a function intact.
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: fmi2String,
-) {
-    let text = |p: fmi2String| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    assert!(!name.is_null() && !category.is_null() && !message.is_null());
-    assert_eq!(text(format), "%s", "a message must go through a %s format");
-    let log = unsafe { &*(env as *const Log) };
-    log.entries.borrow_mut().push((status, text(category), text(message)));
-}
-
-fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    type Exact =
-        unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
-    // SAFETY: see `record`.
-    let logger = unsafe { std::mem::transmute::<Exact, unsafe extern "C" fn(_, _, _, _, _, ...)>(record) };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut c_void,
-    }
-}
-
-fn guid() -> CString {
-    CString::new(ExportedModel::guid()).expect("no NUL in the GUID")
-}
+include!("../tests/common/logger.rs");
 
 /// One instance with its log and the FMU states it handed out.
 struct Slave {
@@ -187,7 +147,7 @@ impl Slave {
             assert!(
                 entries
                     .iter()
-                    .any(|(s, _, m)| *s == FMI_ERROR && m.starts_with("fmi2Instantiate")),
+                    .any(|(_, s, _, m)| *s == FMI_ERROR && m.starts_with("fmi2Instantiate")),
                 "a refused fmi2Instantiate is logged: {:?}",
                 entries
             );
@@ -252,7 +212,7 @@ impl Slave {
     fn check_log(&self, from: usize, name: &str, status: fmi2Status) {
         let entries = self.log.entries.borrow();
         let new = &entries[from.min(entries.len())..];
-        for (s, category, message) in new {
+        for (_, s, category, message) in new {
             assert!(
                 !message.contains("internal error"),
                 "{name}: a panic was caught inside the FMU: {message}"
@@ -263,7 +223,7 @@ impl Slave {
         }
         if status == FMI_ERROR {
             assert!(
-                new.iter().any(|(s, _, m)| *s == FMI_ERROR && m.starts_with(name)),
+                new.iter().any(|(_, s, _, m)| *s == FMI_ERROR && m.starts_with(name)),
                 "{name} returned fmi2Error without a log message naming it: {new:?}"
             );
         }
@@ -765,7 +725,7 @@ fn call(op: u8, input: &mut Reader, slave: &mut Slave) {
     let after_the_fact = name == "fmi2DoStep"
         && slave.log.entries.borrow()[from..]
             .iter()
-            .any(|e| e.2.starts_with("fmi2DoStep: the step to t = "));
+            .any(|e| e.3.starts_with("fmi2DoStep: the step to t = "));
     if status == FMI_ERROR
         && !after_the_fact
         && let Some(before) = before

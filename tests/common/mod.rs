@@ -12,62 +12,7 @@ use std::ptr;
 pub const OK: fmi2Status = 0;
 pub const ERROR: fmi2Status = 3;
 
-/// What the logger saw: (instance name, status, category, message).
-#[derive(Default)]
-pub struct Log {
-    pub entries: RefCell<Vec<(String, fmi2Status, String, String)>>,
-}
-
-impl Log {
-    pub fn messages(&self) -> Vec<String> {
-        self.entries.borrow().iter().map(|e| e.3.clone()).collect()
-    }
-
-    pub fn last(&self) -> String {
-        self.messages().last().cloned().unwrap_or_default()
-    }
-
-    pub fn clear(&self) {
-        self.entries.borrow_mut().clear();
-    }
-}
-
-/// Receives `(env, name, status, category, "%s", message)`. Declared with the
-/// one variadic argument the FMU passes; on x86-64 and AArch64 Linux a
-/// variadic call reaches such a function intact.
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: fmi2String,
-) {
-    let text = |p: fmi2String| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    assert_eq!(text(format), "%s", "the message must be passed through a %s format");
-    let log = unsafe { &*(env as *const Log) };
-    log.entries
-        .borrow_mut()
-        .push((text(name), status, text(category), text(message)));
-}
-
-pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
-    type Exact =
-        unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
-    // SAFETY: see `record`.
-    let logger = unsafe { std::mem::transmute::<Exact, unsafe extern "C" fn(_, _, _, _, _, ...)>(record) };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: log as *const Log as *mut c_void,
-    }
-}
-
-pub fn guid() -> CString {
-    CString::new(ExportedModel::guid()).unwrap()
-}
+include!("logger.rs");
 
 /// Value reference of a variable by name.
 pub fn vr(name: &str) -> u32 {
