@@ -87,7 +87,7 @@ fn base_motion<T: Scalar>(p: &Params<T>, u: &Inputs<T>, time: f64) -> BaseMotion
 }
 
 /// Stroke acceleration from Eq. 6 with a general base, `m_eq z'' + c z' + k z = -m y''`.
-fn stroke_acceleration<T: Scalar>(p: &Params<T>, c_eq: T, z: T, v: T, base_accel: T) -> T {
+pub(super) fn stroke_acceleration<T: Scalar>(p: &Params<T>, c_eq: T, z: T, v: T, base_accel: T) -> T {
     -(p.k * z + c_eq * v + p.m * base_accel) / p.equivalent_mass()
 }
 

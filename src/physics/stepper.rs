@@ -7,7 +7,7 @@
 //! `xi(t + h) = exp(M h) xi(t)` is exact at any `h`, and so is the load energy
 //! `integral v^2 dt = xi^T G xi` with Van Loan's block exponential for `G`.
 
-use super::outputs::{self, Point, Quantity};
+use super::outputs::{self, Point, Quantity, stroke_acceleration};
 use super::{Inputs, Params};
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
@@ -239,17 +239,13 @@ impl Harvester {
             // The last |remainder| <= 1e-8 h by Taylor expansion to second
             // order: the third-order term is below 1e-24 of the state.
             let p = &self.params;
-            let (w, m_eq, c_eq) = (
-                p.excitation_pulsation(),
-                p.equivalent_mass(),
-                p.damping(self.inputs.r_load),
-            );
+            let (w, c_eq) = (p.excitation_pulsation(), p.damping(self.inputs.r_load));
             let (s, c) = (w * (self.time + basis)).sin_cos();
-            let base = a + basis * (a1 + 0.5 * basis * a2);
-            let base_rate = a1 + basis * a2;
-            let force = p.m * p.amplitude * w * w;
-            let acceleration = (-p.k * z - c_eq * v + force * s - p.m * base) / m_eq;
-            let jerk = (-p.k * v - c_eq * acceleration + force * w * c - p.m * base_rate) / m_eq;
+            // Base acceleration and jerk: the sine's plus the input polynomial's.
+            let base = -p.amplitude * w * w * s + a + basis * (a1 + 0.5 * basis * a2);
+            let base_jerk = -p.amplitude * w * w * w * c + a1 + basis * a2;
+            let acceleration = stroke_acceleration(p, c_eq, z, v, base);
+            let jerk = stroke_acceleration(p, c_eq, v, acceleration, base_jerk);
             let r = remainder;
             v_squared += r * v * (v + r * acceleration);
             z += r * (v + 0.5 * r * acceleration);
