@@ -1,18 +1,300 @@
 //! Ball-screw energy-harvesting shock absorber (BS-EHSA) as an FMI 2.0
-//! Co-Simulation FMU.
-//!
-//! - [`physics`]: the model of the paper, pure Rust, integrated exactly.
-//! - [`fmi`]: a small FMI 2.0 Co-Simulation framework; its `ffi` module holds
-//!   all `unsafe` code and C types.
-//! - [`ehsa`]: the FMU's variable table and its glue to the physics.
+//! Co-Simulation FMU: the variable table and the glue from the framework to
+//! the physics. The physics is in [`ehsa_physics`], the FMI machinery in
+//! [`fmu_framework`]; this crate is the FMU's `cdylib`.
 
-#![deny(unsafe_code)]
+#![forbid(unsafe_code)]
 
-pub mod ehsa;
-#[allow(unsafe_code)]
-pub mod fmi;
-pub mod physics;
-pub mod quarter_car;
+pub use ehsa_physics as physics;
+pub use fmu_framework as fmi;
+
+use fmu_framework::variables::Validity::{Finite, Fraction, NonNegative, Positive};
+use fmu_framework::variables::Variability::{Continuous, Discrete};
+use fmu_framework::{
+    DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, Model, ModelInfo, OutputDerivatives, Row, Step,
+    Variable,
+};
+use physics::{Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, Scalar, evaluate};
+use serde::{Deserialize, Serialize};
+
+fmu_framework::export_fmi2!(BallScrewEhsa);
 
 /// The model this library's exported `fmi2*` symbols serve.
-pub type ExportedModel = ehsa::BallScrewEhsa;
+pub type ExportedModel = BallScrewEhsa;
+
+/// What a variable is to the physics: a parameter, an input or a computed
+/// quantity (the tag of its table row).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Slot {
+    Param(Param),
+    Input(Input),
+    Quantity(Quantity),
+}
+
+use Slot::{Input as In, Param as P, Quantity as Q};
+
+const R_LOAD: Slot = In(Input::RLoad);
+const Y_BASE: Slot = In(Input::YBase);
+const V_BASE: Slot = In(Input::VBase);
+const A_BASE: Slot = In(Input::ABase);
+
+/// A parameter field of the harvester. Parameters are fixed: set before the
+/// run, so the initial state follows z0 and v0.
+macro_rules! param {
+    ($field:ident) => {
+        Field {
+            get: |e| e.harvester.params.$field,
+            set: |e, x| {
+                e.harvester.params.$field = x;
+                let start = e.harvester.start_time;
+                e.harvester.restart(start);
+            },
+        }
+    };
+}
+
+/// An input field of the harvester.
+macro_rules! input {
+    ($field:ident) => {
+        fmu_framework::field!(harvester.inputs.$field)
+    };
+}
+
+/// The variable table: names, value references (the row index), units,
+/// start values, checks and dependencies. Start values are Table 1 of the
+/// paper with the hard spring and its headline case.
+pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
+    let p = Params::PAPER;
+    let u = Inputs::PAPER;
+    [
+        Variable::parameter("m", "kg", p.m, Positive, param!(m), P(Param::M), "Sprung mass"),
+        Variable::parameter("k", "N/m", p.k, NonNegative, param!(k), P(Param::K), "Total spring constant (Table 1: soft 10795, hard 73320)"),
+        Variable::parameter("k_t", "N.m/A", p.k_t, NonNegative, param!(k_t), P(Param::KT), "Torque constant of the DC motor"),
+        Variable::parameter("k_e", "V.s/rad", p.k_e, NonNegative, param!(k_e), P(Param::KE), "Back-EMF coefficient of the DC motor"),
+        Variable::parameter("R_int", "Ohm", p.r_int, Positive, param!(r_int), P(Param::RInt), "Internal resistance of the DC motor"),
+        Variable::parameter("J_m", "kg.m2", p.j_m, NonNegative, param!(j_m), P(Param::JM), "Rotor inertia of the DC motor"),
+        Variable::parameter("J_g", "kg.m2", p.j_g, NonNegative, param!(j_g), P(Param::JG), "Rotor inertia of the gearhead"),
+        Variable::parameter("J_b", "kg.m2", p.j_b, NonNegative, param!(j_b), P(Param::JB), "Rotor inertia of the ball screw"),
+        Variable::parameter("k_g", "1", p.k_g, Positive, param!(k_g), P(Param::KG), "Gear ratio of the gearhead"),
+        Variable::parameter("eta_g", "1", p.eta_g, Fraction, param!(eta_g), P(Param::EtaG), "Efficiency of the gearhead, in (0, 1]"),
+        Variable::parameter("lead", "m", p.lead, Positive, param!(lead), P(Param::Lead), "Lead of the ball screw per revolution (d = lead / 2 pi)"),
+        Variable::parameter("eta_b", "1", p.eta_b, Fraction, param!(eta_b), P(Param::EtaB), "Efficiency of the ball screw, in (0, 1]"),
+        Variable::parameter("A", "m", p.amplitude, Finite, param!(amplitude), P(Param::Amplitude), "Amplitude of the internal sinusoidal base motion A sin(2 pi f t); 0 to drive the base from the inputs only"),
+        Variable::parameter("f", "Hz", p.frequency, NonNegative, param!(frequency), P(Param::Frequency), "Frequency of the internal sinusoidal base motion"),
+        Variable::parameter("z0", "m", p.z0, Finite, param!(z0), P(Param::Z0), "Initial stroke (body minus base, from static equilibrium)"),
+        Variable::parameter("v0", "m/s", p.v0, Finite, param!(v0), P(Param::V0), "Initial stroke velocity"),
+        Variable::input("R_load", Discrete, "Ohm", u.r_load, NonNegative, input!(r_load), R_LOAD, "External load resistance; may change between steps, held over a step"),
+        Variable::input("y_base", Continuous, "m", u.y_base, Finite, input!(y_base), Y_BASE, "External base (wheel hub) displacement, added to the internal sine"),
+        Variable::input("v_base", Continuous, "m/s", u.v_base, Finite, input!(v_base), V_BASE, "External base velocity, added to the internal sine's"),
+        Variable::input("a_base", Continuous, "m/s2", u.a_base, Finite, input!(a_base), A_BASE, "External base acceleration, added to the internal sine's; drives the dynamics"),
+        Variable::output("z", Continuous, "m", |e| e.harvester.quantity(Quantity::Z), Q(Quantity::Z), &[], "Stroke: body displacement relative to the base"),
+        Variable::output("v", Continuous, "m/s", |e| e.harvester.quantity(Quantity::V), Q(Quantity::V), &[], "Stroke velocity"),
+        Variable::output("a", Continuous, "m/s2", |e| e.harvester.quantity(Quantity::A), Q(Quantity::A), &["R_load", "a_base"], "Stroke acceleration"),
+        Variable::output("x_body", Continuous, "m", |e| e.harvester.quantity(Quantity::XBody), Q(Quantity::XBody), &["y_base"], "Absolute body displacement, base plus stroke"),
+        Variable::output("v_body", Continuous, "m/s", |e| e.harvester.quantity(Quantity::VBody), Q(Quantity::VBody), &["v_base"], "Absolute body velocity"),
+        Variable::output("a_body", Continuous, "m/s2", |e| e.harvester.quantity(Quantity::ABody), Q(Quantity::ABody), &["R_load", "a_base"], "Absolute body acceleration"),
+        Variable::output("theta_dot", Continuous, "rad/s", |e| e.harvester.quantity(Quantity::ThetaDot), Q(Quantity::ThetaDot), &[], "Generator shaft speed, v / (d eta_b) (Eq. 4)"),
+        Variable::output("V_emf", Continuous, "V", |e| e.harvester.quantity(Quantity::VEmf), Q(Quantity::VEmf), &[], "Back-EMF, k_e k_g eta_g theta_dot (Eq. 2)"),
+        Variable::output("I", Continuous, "A", |e| e.harvester.quantity(Quantity::Current), Q(Quantity::Current), &["R_load"], "Current, V_emf / (R_int + R_load) (Eq. 1)"),
+        Variable::output("V_load", Continuous, "V", |e| e.harvester.quantity(Quantity::VLoad), Q(Quantity::VLoad), &["R_load"], "Voltage across the load, I R_load"),
+        Variable::output("F_b", Continuous, "N", |e| e.harvester.quantity(Quantity::FB), Q(Quantity::FB), &["R_load", "a_base"], "Ball-screw force, c_eq v + (m_eq - m) a (Eq. 5)"),
+        Variable::output("F_base", Continuous, "N", |e| e.harvester.quantity(Quantity::FBase), Q(Quantity::FBase), &["R_load", "a_base"], "Force of the strut (spring and ball screw) on the base, k z + F_b, positive in tension (pulls the base towards the body); equals -m a_body"),
+        Variable::output("P_load", Continuous, "W", |e| e.harvester.quantity(Quantity::PLoad), Q(Quantity::PLoad), &["R_load"], "Power into the load, I^2 R_load (Eq. 9 corrected)"),
+        Variable::output("P_int", Continuous, "W", |e| e.harvester.quantity(Quantity::PInt), Q(Quantity::PInt), &["R_load"], "Power lost in the internal resistance, I^2 R_int"),
+        Variable::output("E_load", Continuous, "J", |e| e.harvester.quantity(Quantity::ELoad), Q(Quantity::ELoad), &[], "Energy delivered to the load since the start, integrated exactly"),
+        Variable::output("E_int", Continuous, "J", |e| e.harvester.quantity(Quantity::EInt), Q(Quantity::EInt), &[], "Energy lost in the internal resistance since the start"),
+        Variable::output("P_avg", Continuous, "W", |e| e.harvester.quantity(Quantity::PAvg), Q(Quantity::PAvg), &[], "Mean load power since the start, E_load / elapsed time (0 at the start)"),
+        Variable::output("c_eq", Discrete, "N.s/m", |e| e.harvester.quantity(Quantity::CEq), Q(Quantity::CEq), &["R_load"], "Equivalent damping (Eq. 8)"),
+        Variable::calculated("m_eq", "kg", |e| e.harvester.quantity(Quantity::MEq), Q(Quantity::MEq), "Equivalent mass, m plus the inertance of the rotating parts (Eq. 7)"),
+        Variable::calculated("omega_n", "rad/s", |e| e.harvester.quantity(Quantity::OmegaN), Q(Quantity::OmegaN), "Undamped natural pulsation sqrt(k / m_eq)"),
+        Variable::calculated("f_n", "Hz", |e| e.harvester.quantity(Quantity::FN), Q(Quantity::FN), "Undamped natural frequency omega_n / (2 pi)"),
+    ]
+};
+
+/// The BS-EHSA FMU model.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct BallScrewEhsa {
+    harvester: Harvester,
+}
+
+impl BallScrewEhsa {
+    pub fn harvester(&self) -> &Harvester {
+        &self.harvester
+    }
+
+    fn check_input_derivative(&self, var: &Row<Self>, order: usize, value: f64) -> Result<(), String> {
+        match var.tag {
+            R_LOAD if value != 0.0 => Err(format!(
+                "R_load is held constant over a step: its derivative of order {order} must be 0, not {value}"
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    fn set_input_derivative(&mut self, var: &Row<Self>, order: usize, value: f64) {
+        if let In(i) = var.tag {
+            self.harvester.input_rates.get_mut(i)[order - 1] = value;
+        }
+    }
+
+    fn output_derivative(&self, var: &Row<Self>, _order: usize) -> f64 {
+        match var.tag {
+            Q(q) => self.harvester.quantity_rates()[q as usize],
+            _ => 0.0,
+        }
+    }
+
+    fn directional_derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) {
+        // One forward-mode pass: every known carries its seed.
+        let table = Self::variables();
+        let seed_of = |slot: Slot| {
+            knowns
+                .iter()
+                .zip(seed)
+                .filter(|(k, _)| table[**k as usize].tag == slot)
+                .map(|(_, s)| s)
+                .sum::<f64>()
+        };
+        let h = &self.harvester;
+        let params = h.params.map(|id, x| Dual::new(x, seed_of(P(id))));
+        let inputs = h.inputs.map(|id, x| Dual::new(x, seed_of(In(id))));
+        // The state depends on z0 and v0 only before the first step, which is
+        // the only time the framework lets parameters be knowns.
+        let at = Point {
+            time: h.time,
+            elapsed: h.time - h.start_time,
+            z: Dual::new(h.z, seed_of(P(Param::Z0))),
+            v: Dual::new(h.v, seed_of(P(Param::V0))),
+            e_load: Dual::constant(h.e_load),
+            e_int: Dual::constant(h.e_int),
+        };
+        let q = evaluate(&params, &inputs, &at);
+        for (vr, value) in unknowns.iter().zip(out) {
+            *value = match table[*vr as usize].tag {
+                Q(id) => q[id as usize].du,
+                _ => 0.0,
+            };
+        }
+    }
+}
+
+impl Model for BallScrewEhsa {
+    type Tag = Slot;
+
+    const INFO: ModelInfo = ModelInfo {
+        model_name: "BallScrewEHSA",
+        model_identifier: "BallScrewEHSA",
+        description: "Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly",
+        author: "BS-EHSA project",
+        version: env!("CARGO_PKG_VERSION"),
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 20.0,
+            tolerance: 1e-10,
+            step_size: 1e-3,
+        },
+        documentation: DOCUMENTATION,
+        variable_step_size: true,
+    };
+
+    fn variables() -> &'static [Row<Self>] {
+        &VARIABLES
+    }
+
+    fn new() -> Self {
+        Self {
+            harvester: Harvester::new(Params::PAPER, Inputs::PAPER, 0.0),
+        }
+    }
+
+    fn get_reals(&self, vrs: &[u32], out: &mut [f64]) {
+        // The output map once for all the quantities asked for.
+        let table = Self::variables();
+        let mut quantities = None;
+        for (&vr, value) in vrs.iter().zip(out) {
+            let var = &table[vr as usize];
+            *value = match var.tag {
+                Q(id) => quantities.get_or_insert_with(|| self.harvester.quantities())[id as usize],
+                _ => var.value(self),
+            };
+        }
+    }
+
+    fn start(&mut self, start_time: f64) {
+        self.harvester.restart(start_time);
+    }
+
+    fn time(&self) -> f64 {
+        self.harvester.time
+    }
+
+    fn do_step(&mut self, time: f64, step: f64) -> Step {
+        self.harvester.time = time;
+        self.harvester.step(step);
+        Step::Ok
+    }
+
+    fn check_state(&self) -> Result<(), String> {
+        let h = &self.harvester;
+        let finite = [h.time, h.start_time, h.z, h.v, h.e_load, h.e_int]
+            .into_iter()
+            .chain(Input::ALL.into_iter().flat_map(|i| h.input_rates.get(i)))
+            .all(f64::is_finite);
+        if !finite {
+            return Err("the state holds a non-finite number".into());
+        }
+        if h.e_load < 0.0 || h.e_int < 0.0 || h.time < h.start_time {
+            return Err("the state has negative energy or a time before its start".into());
+        }
+        Ok(())
+    }
+
+    const INPUT_DERIVATIVES: Option<InputDerivatives<Self>> = Some(InputDerivatives {
+        max_order: MAX_INPUT_DERIVATIVE_ORDER,
+        check: Self::check_input_derivative,
+        set: Self::set_input_derivative,
+    });
+    const OUTPUT_DERIVATIVES: Option<OutputDerivatives<Self>> = Some(OutputDerivatives {
+        max_order: 1,
+        get: Self::output_derivative,
+    });
+    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
+}
+
+/// The model's part of documentation/index.html.
+pub const DOCUMENTATION: &str = r#"
+<h2>Model</h2>
+<p>After <i>Parametric Study of a Ball-Screw Energy Harvester Shock Absorber</i>: a sprung mass
+<code>m</code> on a spring <code>k</code> in parallel with a ball screw (lead <code>l</code>,
+<code>d = l / 2&pi;</code>, efficiency <code>&eta;_b</code>) that drives a DC generator
+(<code>k_t</code>, <code>k_e</code>, <code>R_int</code>, rotor <code>J_m</code>) through a gearhead
+(<code>k_g</code>, <code>&eta;_g</code>, <code>J_g</code>) into a load resistance <code>R_load</code>.
+The base moves by <code>y = A sin(2&pi; f t) + y_base</code>.</p>
+<ul>
+<li>Stroke <code>z = x_body - y</code>: <code>m_eq z'' + c_eq z' + k z = -m y''</code> (Eq. 6 in general form)</li>
+<li><code>m_eq = m + (J_m k_g&sup2; &eta;_g&sup2; + J_g + J_b) / (d&sup2; &eta;_b&sup2;)</code> (Eq. 7)</li>
+<li><code>c_eq = k_e k_t k_g&sup2; &eta;_g&sup2; / ((R_int + R_load) d&sup2; &eta;_b&sup2;)</code> (Eq. 8)</li>
+<li><code>theta_dot = z' / (d &eta;_b)</code>, <code>V_emf = k_e k_g &eta;_g theta_dot</code>,
+<code>I = V_emf / (R_int + R_load)</code>, <code>P_load = I&sup2; R_load</code> (Eqs. 1, 2, 4)</li>
+<li><code>F_b = c_eq z' + (m_eq - m) z''</code> (Eq. 5); <code>F_base = k z + F_b = -m x_body''</code></li>
+</ul>
+<h3>Where the printed paper is corrected</h3>
+<ul>
+<li>Eq. 9 prints <code>z&sup2;</code>: it is the stroke velocity squared.</li>
+<li>Eq. 9 drops <code>&eta;_g&sup2;</code>: kept, as Eq. 2 requires, so that
+<code>P_load = c_eq R_load / (R_int + R_load) z'&sup2;</code> (with <code>k_t = k_e</code>).</li>
+<li>"internal resistance equal to 490 &Omega;" means the load resistance.</li>
+<li>Fig. 3's powers are means over 0-20 s from rest (<code>P_avg</code> at 20 s), not steady-state means.</li>
+</ul>
+<h3>Integration</h3>
+<p>Each communication step is the matrix exponential of the model augmented with the sine's
+two states and a quadratic polynomial of the external base acceleration (its value and the
+derivatives given by <code>fmi2SetRealInputDerivatives</code>); the load energy is integrated with
+Van Loan's block exponential. Results are exact at any step size, to rounding. Gravity is left
+out: <code>z</code> is measured from static equilibrium.</p>
+<h3>Using it</h3>
+<p>With the start values this is the paper's headline case (hard spring, 24 kg, 10 mm at 6.81 Hz,
+490 &Omega;). Set <code>A = 0</code> and drive <code>y_base</code>, <code>v_base</code>,
+<code>a_base</code> from a vehicle model to use it as a suspension strut; <code>F_base</code>
+is the force it returns to the wheel.</p>
+"#;

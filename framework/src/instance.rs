@@ -2,8 +2,9 @@
 //! every argument check, logging, and FMU states. The C layer ([`super::ffi`])
 //! only turns pointers into slices and strings and calls these methods.
 
-use super::Model;
-use super::variables::{Causality, Type, Variable};
+use super::variables::{Access, Causality, Type};
+use super::xml::Guid;
+use super::{Model, Row, Step};
 use serde::{Deserialize, Serialize};
 
 /// `fmi2Status`.
@@ -207,6 +208,7 @@ pub type Failure = String;
 /// One FMU instance.
 pub struct Instance<M: Model> {
     name: String,
+    guid: Guid,
     logger: Logger,
     categories: [bool; 3],
     state: State,
@@ -228,6 +230,7 @@ impl<M: Model> Instance<M> {
         name: &str,
         fmu_type: i32,
         guid: &str,
+        expected: &Guid,
         resource_location: Option<&str>,
     ) -> Result<(), Failure> {
         if fmu_type != 1 {
@@ -236,7 +239,7 @@ impl<M: Model> Instance<M> {
                 other => format!("fmi2Instantiate: fmuType = {other} is not an fmi2Type"),
             });
         }
-        let expected = M::guid();
+        let expected = expected.as_str();
         if guid != expected {
             return Err(format!(
                 "fmi2Instantiate: GUID \"{guid}\" does not match this FMU's \"{expected}\" (modelDescription.xml and binary differ)"
@@ -256,12 +259,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// A new instance in the Instantiated state, every variable at its start value.
-    pub fn new(name: &str, logger: Logger, logging_on: bool) -> Self {
+    pub fn new(name: &str, guid: Guid, logger: Logger, logging_on: bool) -> Self {
         let experiment = M::INFO.default_experiment;
         let mut model = M::new();
         model.start(experiment.start_time);
         Self {
             name: name.to_owned(),
+            guid,
             logger,
             categories: [true, true, logging_on],
             state: State::Instantiated,
@@ -333,22 +337,22 @@ impl<M: Model> Instance<M> {
         self.log(Status::Warning, CATEGORY_WARNING, message);
     }
 
-    fn variable(vr: u32) -> Result<&'static Variable<M::Slot>, Failure> {
+    fn variable(vr: u32) -> Result<&'static Row<M>, Failure> {
         M::variables()
             .get(vr as usize)
             .ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
     /// The variable behind `vr`, which must be of type `ty`.
-    fn typed(vr: u32, ty: Type) -> Result<&'static Variable<M::Slot>, Failure> {
+    fn typed(vr: u32, ty: Type) -> Result<&'static Row<M>, Failure> {
         let var = Self::variable(vr)?;
-        if var.ty == ty {
+        if var.ty() == ty {
             Ok(var)
         } else {
             Err(format!(
                 "{} (value reference {vr}) is {}, not {}",
                 var.name,
-                article(var.ty.as_str()),
+                article(var.ty().as_str()),
                 article(ty.as_str())
             ))
         }
@@ -424,8 +428,7 @@ impl<M: Model> Instance<M> {
             Self::typed(vr, Type::Real)?;
         }
         let table = M::variables();
-        self.model
-            .get_reals(&mut vrs.iter().map(|&vr| table[vr as usize].slot), values);
+        self.model.get_reals(vrs, values);
         // Parameters or inputs beyond the model's numerical range (each finite
         // and accepted on its own) can overflow an output: say so rather than
         // hand out a silent inf or NaN.
@@ -440,8 +443,8 @@ impl<M: Model> Instance<M> {
     fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         M::variables()
             .iter()
-            .filter(|v| v.ty == Type::Real)
-            .map(|v| (v.name, self.model.get_real(v.slot)))
+            .filter(|v| v.ty() == Type::Real)
+            .map(|v| (v.name, v.value(&self.model)))
             .find(|(_, x)| !x.is_finite())
     }
 
@@ -461,14 +464,22 @@ impl<M: Model> Instance<M> {
         // allocation per call.
         let table = M::variables();
         for (&vr, &value) in vrs.iter().zip(values) {
-            self.model.set_real(table[vr as usize].slot, value);
+            if let Access::Real { set: Some(set), .. } = table[vr as usize].access {
+                set(&mut self.model, value);
+            }
         }
         Ok(())
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        for &vr in vrs {
+            Self::typed(vr, Type::Integer)?;
+        }
+        let table = M::variables();
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            *value = self.model.get_integer(Self::typed(vr, Type::Integer)?.slot);
+            if let Access::Integer { get, .. } = table[vr as usize].access {
+                *value = get(&self.model);
+            }
         }
         Ok(())
     }
@@ -490,12 +501,14 @@ impl<M: Model> Instance<M> {
         // allocation per call.
         let table = M::variables();
         for (&vr, &value) in vrs.iter().zip(values) {
-            self.model.set_integer(table[vr as usize].slot, value);
+            if let Access::Integer { set: Some(set), .. } = table[vr as usize].access {
+                set(&mut self.model, value);
+            }
         }
         Ok(())
     }
 
-    fn check_settable(&self, vr: u32, var: &Variable<M::Slot>) -> Result<(), Failure> {
+    fn check_settable(&self, vr: u32, var: &Row<M>) -> Result<(), Failure> {
         let allowed = match self.state {
             State::Instantiated | State::InitializationMode => var.is_settable_before_initialization(),
             _ => var.is_settable_while_stepping(),
@@ -527,7 +540,7 @@ impl<M: Model> Instance<M> {
                 Ok(var) => format!(
                     "{} (value reference {vr}) is {}, not {type_name}",
                     var.name,
-                    article(var.ty.as_str())
+                    article(var.ty().as_str())
                 ),
                 Err(unknown) => unknown,
             }),
@@ -551,11 +564,11 @@ impl<M: Model> Instance<M> {
         self.model = snapshot.model.clone();
     }
 
-    pub fn serialize(snapshot: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
+    pub fn serialize(&self, snapshot: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
         let wrapped = Serialized {
             format: SERIALIZATION_FORMAT,
             model_identifier: M::INFO.model_identifier.to_owned(),
-            guid: M::guid().to_owned(),
+            guid: self.guid.as_str().to_owned(),
             snapshot: snapshot.clone(),
         };
         postcard::to_allocvec(&wrapped).map_err(|e| format!("cannot serialize the FMU state: {e}"))
@@ -563,7 +576,7 @@ impl<M: Model> Instance<M> {
 
     /// Decodes and checks a serialized state: its model and GUID, its FMI
     /// state, and every value against the variable table.
-    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, Failure> {
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, Failure> {
         let (wrapped, rest): (Serialized<M>, _) =
             postcard::take_from_bytes(bytes).map_err(|e| format!("not a serialized FMU state of this FMU ({e})"))?;
         if !rest.is_empty() {
@@ -571,7 +584,7 @@ impl<M: Model> Instance<M> {
         }
         if wrapped.format != SERIALIZATION_FORMAT
             || wrapped.model_identifier != M::INFO.model_identifier
-            || wrapped.guid != M::guid()
+            || wrapped.guid != self.guid.as_str()
         {
             return Err(format!(
                 "the serialized FMU state is of {} {} (format {}), not of this FMU",
@@ -580,11 +593,16 @@ impl<M: Model> Instance<M> {
         }
         let snapshot = wrapped.snapshot;
         // Only the states an instance of this framework can be in: it never
-        // returns fmi2Discard, fmi2Pending or fmi2Fatal, so no step is ever
-        // failed, in progress or canceled, and nothing is fatal.
+        // returns fmi2Pending or fmi2Fatal, so no step is ever in progress or
+        // canceled, and nothing is fatal.
         if !matches!(
             snapshot.state,
-            State::Instantiated | State::InitializationMode | State::StepComplete | State::Terminated | State::Error
+            State::Instantiated
+                | State::InitializationMode
+                | State::StepComplete
+                | State::StepFailed
+                | State::Terminated
+                | State::Error
         ) {
             return Err(format!("the serialized FMU state is in state {:?}", snapshot.state));
         }
@@ -592,10 +610,7 @@ impl<M: Model> Instance<M> {
             return Err("the serialized FMU state has a non-finite start or stop time".into());
         }
         for var in M::variables() {
-            let value = match var.ty {
-                Type::Real => snapshot.model.get_real(var.slot),
-                Type::Integer => f64::from(snapshot.model.get_integer(var.slot)),
-            };
+            let value = var.value(&snapshot.model);
             let valid = match var.causality {
                 Causality::Parameter | Causality::Input => var.validity.check(value).is_ok(),
                 _ => value.is_finite(),
@@ -618,8 +633,10 @@ impl<M: Model> Instance<M> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<(), Failure> {
+        let Some(derivative) = M::DIRECTIONAL_DERIVATIVE else {
+            return Err("this FMU provides no directional derivatives (providesDirectionalDerivative = false)".into());
+        };
         let initializing = self.state == State::InitializationMode;
-        let mut unknown_slots = Vec::with_capacity(unknowns.len());
         for &vr in unknowns {
             let var = Self::typed(vr, Type::Real)?;
             let ok =
@@ -631,9 +648,7 @@ impl<M: Model> Instance<M> {
                     var.causality.as_str()
                 ));
             }
-            unknown_slots.push(var.slot);
         }
-        let mut known_slots = Vec::with_capacity(knowns.len());
         for (&vr, &s) in knowns.iter().zip(seed) {
             let var = Self::typed(vr, Type::Real)?;
             let ok = var.causality == Causality::Input || initializing && var.causality == Causality::Parameter;
@@ -647,10 +662,8 @@ impl<M: Model> Instance<M> {
             if !s.is_finite() {
                 return Err(format!("seed {s} for {} is not finite", var.name));
             }
-            known_slots.push(var.slot);
         }
-        self.model
-            .directional_derivative(&unknown_slots, &known_slots, seed, out);
+        derivative(&self.model, unknowns, knowns, seed, out);
         match unknowns.iter().zip(out.iter()).find(|(_, x)| !x.is_finite()) {
             Some((&vr, &x)) => Err(not_finite(&format!("d {}", M::variables()[vr as usize].name), x)),
             None => Ok(()),
@@ -658,7 +671,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<(), Failure> {
-        let max = M::INFO.max_input_derivative_order;
+        let Some(derivatives) = M::INPUT_DERIVATIVES else {
+            return Err("this FMU does not interpolate inputs (canInterpolateInputs = false)".into());
+        };
+        let max = derivatives.max_order;
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let var = Self::typed(vr, Type::Real)?;
             if var.causality != Causality::Input {
@@ -670,14 +686,13 @@ impl<M: Model> Instance<M> {
             if !value.is_finite() {
                 return Err(format!("derivative {value} of {} is not finite", var.name));
             }
+            (derivatives.check)(&self.model, var, order as usize, value)?;
         }
-        // Checked as a whole before any is applied.
+        // Every value checked before any is applied.
         let table = M::variables();
-        let mut trial = self.model.clone();
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            trial.set_input_derivative(table[vr as usize].slot, order as usize, value)?;
+            (derivatives.set)(&mut self.model, &table[vr as usize], order as usize, value);
         }
-        self.model = trial;
         Ok(())
     }
 
@@ -687,7 +702,10 @@ impl<M: Model> Instance<M> {
         orders: &[i32],
         values: &mut [f64],
     ) -> Result<(), Failure> {
-        let max = M::INFO.max_output_derivative_order;
+        let Some(derivatives) = M::OUTPUT_DERIVATIVES else {
+            return Err("this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)".into());
+        };
+        let max = derivatives.max_order;
         for ((&vr, &order), value) in vrs.iter().zip(orders).zip(values.iter_mut()) {
             let var = Self::typed(vr, Type::Real)?;
             if var.causality != Causality::Output {
@@ -696,7 +714,7 @@ impl<M: Model> Instance<M> {
             if order < 1 || order as usize > max {
                 return Err(format!("order {order} for {} is not in 1..={max}", var.name));
             }
-            *value = self.model.output_derivative(var.slot, order as usize);
+            *value = (derivatives.get)(&self.model, var, order as usize);
             if !value.is_finite() {
                 return Err(not_finite(&format!("d {}/dt", var.name), *value));
             }
@@ -704,7 +722,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn do_step(&mut self, current_point: f64, step: f64) -> Result<(), Failure> {
+    /// fmi2OK, fmi2Warning (logged) or fmi2Discard (logged; the instance is
+    /// then in StepFailed, at the last time it reached).
+    pub fn do_step(&mut self, current_point: f64, step: f64) -> Result<Status, Failure> {
         if !(step.is_finite() && step > 0.0) {
             return Err(format!("communicationStepSize = {step} must be finite and > 0"));
         }
@@ -728,14 +748,29 @@ impl<M: Model> Instance<M> {
                 "the step to {end} passes the stopTime {stop} given to fmi2SetupExperiment"
             ));
         }
-        self.model.do_step(current_point, step)?;
+        let outcome = self.model.do_step(current_point, step);
         // Parameters or inputs beyond the model's numerical range can make a
         // step overflow: an error, never an fmi2OK with inf or NaN in the
         // state. Checking the state only keeps the step cheap; an output that
         // overflows from a finite state is refused when it is read.
         self.model
             .check_state()
-            .map_err(|why| format!("the step to t = {end} failed: {why}"))
+            .map_err(|why| format!("the step to t = {end} failed: {why}"))?;
+        match outcome {
+            Step::Ok => Ok(Status::Ok),
+            Step::Warning(why) => {
+                self.warn(&format!("fmi2DoStep: {why}"));
+                Ok(Status::Warning)
+            }
+            Step::Discard(why) => {
+                let reached = self.model.time();
+                let message = format!("fmi2DoStep: step to t = {end} discarded at t = {reached}: {why}");
+                self.log(Status::Discard, CATEGORY_WARNING, &message);
+                self.state = State::StepFailed;
+                Ok(Status::Discard)
+            }
+            Step::Error(why) => Err(why),
+        }
     }
 
     pub fn status(&self, kind: StatusKind) -> Result<Status, Failure> {

@@ -1,8 +1,9 @@
 //! modelDescription.xml, generated from a model's table and info.
 
 use super::instance::LOG_CATEGORIES;
-use super::variables::{Causality, Type, UNITS};
-use super::{Model, Variable};
+use super::units::{BASE_UNITS, Unit};
+use super::variables::{Causality, Type};
+use super::{Model, capabilities, check_table};
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -69,11 +70,11 @@ struct CoSimulation {
 #[derive(Serialize)]
 struct UnitDefinitions {
     #[serde(rename = "Unit")]
-    units: Vec<Unit>,
+    units: Vec<UnitXml>,
 }
 
 #[derive(Serialize)]
-struct Unit {
+struct UnitXml {
     #[serde(rename = "@name")]
     name: &'static str,
     #[serde(rename = "BaseUnit")]
@@ -90,8 +91,21 @@ struct BaseUnit {
     s: i32,
     #[serde(rename = "@A", skip_serializing_if = "is_zero")]
     a: i32,
+    #[serde(rename = "@K", skip_serializing_if = "is_zero")]
+    k: i32,
+    #[serde(rename = "@mol", skip_serializing_if = "is_zero")]
+    mol: i32,
+    #[serde(rename = "@cd", skip_serializing_if = "is_zero")]
+    cd: i32,
     #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
     rad: i32,
+}
+
+impl From<[i32; 8]> for BaseUnit {
+    fn from([kg, m, s, a, k, mol, cd, rad]: [i32; 8]) -> Self {
+        const _: () = assert!(BASE_UNITS.len() == 8);
+        Self { kg, m, s, a, k, mol, cd, rad }
+    }
 }
 
 fn is_zero(x: &i32) -> bool {
@@ -190,25 +204,33 @@ fn number(x: f64) -> String {
     format!("{x}")
 }
 
-/// 1-based index in `ModelVariables` of the variable in `slot`.
-fn index_of<S: Copy + PartialEq + std::fmt::Debug>(table: &[Variable<S>], slot: S) -> usize {
-    table
+/// 1-based index in `ModelVariables` of the variable named `name`.
+fn index_of<M: Model>(name: &str) -> usize {
+    M::variables()
         .iter()
-        .position(|v| v.slot == slot)
-        .unwrap_or_else(|| panic!("dependency {slot:?} is not in the variable table"))
+        .position(|v| v.name == name)
+        .expect("check_table found every dependency")
         + 1
 }
 
-fn render<M: Model>(guid: String) -> String {
+fn render<M: Model>(guid: &str) -> Result<String, String> {
+    check_table::<M>()?;
     let info = M::INFO;
     let table = M::variables();
-    let used_units: Vec<&str> = table.iter().map(|v| v.unit).collect();
-    let units = UNITS
-        .iter()
-        .filter(|(name, _)| used_units.contains(name))
-        .map(|&(name, [kg, m, s, a, rad])| Unit {
-            name,
-            base: BaseUnit { kg, m, s, a, rad },
+    let mut units: Vec<Unit> = Vec::new();
+    for v in table {
+        if let Some(unit) = v.unit()?
+            && !units.iter().any(|u| u.name == unit.name)
+        {
+            units.push(unit);
+        }
+    }
+    units.sort_by_key(|u| u.name);
+    let units = units
+        .into_iter()
+        .map(|u| UnitXml {
+            name: u.name,
+            base: u.exponents.into(),
         })
         .collect();
     let variables = table
@@ -233,8 +255,8 @@ fn render<M: Model>(guid: String) -> String {
                 causality: v.causality.as_str(),
                 variability: v.variability.as_str(),
                 initial: v.writes_initial().then(|| v.initial().as_str()),
-                real: (v.ty == Type::Real).then(|| attributes(Some(v.unit))),
-                integer: (v.ty == Type::Integer).then(|| attributes(None)),
+                real: (v.ty() == Type::Real).then(|| attributes(Some(v.unit))),
+                integer: (v.ty() == Type::Integer).then(|| attributes(None)),
             }
         })
         .collect();
@@ -243,7 +265,7 @@ fn render<M: Model>(guid: String) -> String {
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| {
-            let mut deps: Vec<usize> = v.depends_on.iter().map(|&s| index_of(table, s)).collect();
+            let mut deps: Vec<usize> = v.depends_on.iter().map(|name| index_of::<M>(name)).collect();
             deps.sort_unstable();
             Unknown {
                 index: i + 1,
@@ -264,10 +286,11 @@ fn render<M: Model>(guid: String) -> String {
         })
         .collect();
     let experiment = info.default_experiment;
+    let capabilities = capabilities::<M>();
     let description = Description {
         fmi_version: "2.0",
         model_name: info.model_name,
-        guid,
+        guid: guid.to_owned(),
         description: info.description,
         author: info.author,
         version: info.version,
@@ -277,15 +300,15 @@ fn render<M: Model>(guid: String) -> String {
         co_simulation: CoSimulation {
             model_identifier: info.model_identifier,
             needs_execution_tool: false,
-            variable_step: true,
-            interpolate_inputs: true,
-            max_output_derivative_order: info.max_output_derivative_order,
+            variable_step: capabilities.variable_step_size,
+            interpolate_inputs: capabilities.can_interpolate_inputs,
+            max_output_derivative_order: capabilities.max_output_derivative_order,
             asynchronous: false,
             once_per_process: false,
             no_memory_functions: true,
             get_set_state: true,
             serialize_state: true,
-            directional_derivative: true,
+            directional_derivative: capabilities.provides_directional_derivative,
         },
         units: UnitDefinitions { units },
         log_categories: LogCategories {
@@ -314,30 +337,57 @@ fn render<M: Model>(guid: String) -> String {
     description
         .serialize(serializer)
         .expect("the description serializes: it holds only strings and numbers");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+}
+
+/// A GUID as text, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`, held inline:
+/// no heap, so a cached one is released with the library's static memory.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub struct Guid([u8; 38]);
+
+impl Guid {
+    pub fn as_str(&self) -> &str {
+        std::str::from_utf8(&self.0).expect("a GUID is ASCII")
+    }
+}
+
+impl std::fmt::Debug for Guid {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl std::fmt::Display for Guid {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
 }
 
 /// A GUID derived from the description's content (with the GUID left empty):
 /// stable across builds, new whenever the interface changes. Two 64-bit
 /// FNV-1a hashes with different offsets make its 128 bits.
-pub fn guid<M: Model>() -> String {
-    let text = render::<M>(String::new());
+pub fn guid<M: Model>() -> Result<Guid, String> {
+    let text = render::<M>("")?;
     let fnv = |offset: u64| {
         text.bytes()
             .fold(offset, |h, b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
     };
     let (a, b) = (fnv(0xcbf2_9ce4_8422_2325), fnv(0x6c62_272e_07bb_0142));
-    format!(
+    let text = format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
         a >> 32,
         (a >> 16) & 0xffff,
         a & 0xffff,
         b >> 48,
         b & 0xffff_ffff_ffff
-    )
+    );
+    let mut bytes = [0; 38];
+    bytes.copy_from_slice(text.as_bytes());
+    Ok(Guid(bytes))
 }
 
-/// The complete modelDescription.xml of model `M`.
-pub fn model_description<M: Model>() -> String {
-    render::<M>(guid::<M>())
+/// The complete modelDescription.xml of model `M`, or why the model's table
+/// cannot be exported.
+pub fn model_description<M: Model>() -> Result<String, String> {
+    render::<M>(guid::<M>()?.as_str())
 }

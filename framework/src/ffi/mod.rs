@@ -1,9 +1,8 @@
 //! The C side of the framework: the FMI 2.0 C types, and one generic function
 //! per API call that turns the importer's pointers into safe values, catches
-//! every panic, and calls [`Instance`]. All `unsafe` code of the crate is here.
-//!
-//! `exports.rs` holds the `#[no_mangle]` symbols; [`exports`] instantiates it
-//! for the crate's model.
+//! every panic, and calls [`Instance`]. All `unsafe` code of the framework is
+//! here; [`export_fmi2!`](crate::export_fmi2) (in `exports.rs`) defines the
+//! `#[no_mangle]` symbols of one model, each a line into this layer.
 
 #![allow(
     non_camel_case_types,
@@ -12,26 +11,23 @@
     clippy::missing_safety_doc
 )]
 
-/// The `#[no_mangle]` `fmi2*` symbols for [`crate::ExportedModel`]. A further
-/// FMU's cdylib includes the same `exports.rs` for its own model, with the
-/// `export` feature off so that the symbols are not defined twice.
-#[cfg(feature = "export")]
-pub mod exports {
-    use super::prelude::*;
-    use crate::ExportedModel as M;
-    include!("exports.rs");
-}
+mod exports;
+pub use exports::*;
 
-/// What `exports.rs` needs in scope, for every module that includes it.
+/// What the exported functions need in scope.
+#[doc(hidden)]
 pub mod prelude {
     pub use super::*;
-    pub use crate::fmi::instance::Call;
+    pub use crate::instance::Call;
     pub use libc::{c_char, size_t};
     pub use std::ptr;
 }
 
 use super::instance::{Call, Failure, Instance, Snapshot, StatusKind};
+use super::xml::{self, Guid};
 use super::{Model, Status};
+use std::cell::Cell;
+use std::sync::{Once, OnceLock};
 use libc::{c_char, c_double, c_int, c_uint, c_void, size_t};
 use std::ffi::{CStr, CString};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -97,6 +93,36 @@ unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<
     (component.cookie == LIVE).then_some(component)
 }
 
+thread_local! {
+    /// Whether this thread is inside an FMI call, where a panic is caught and
+    /// reported through the logger only.
+    static IN_FMI_CALL: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Replaces std's panic hook once per load so that a panic caught at the C
+/// boundary prints nothing on the importer's console (the logger gets it).
+/// Outside FMI calls (a Rust program linking the framework) it still says
+/// what panicked. The hook is a zero-sized closure: no heap, nothing left
+/// behind when the library is unloaded.
+fn silence_caught_panics() {
+    static INSTALLED: Once = Once::new();
+    INSTALLED.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            if !IN_FMI_CALL.try_with(Cell::get).unwrap_or(true) {
+                eprintln!("{info}");
+            }
+        }));
+    });
+}
+
+/// Runs `f` marked as inside an FMI call, catching any panic.
+fn catching<T>(f: impl FnOnce() -> T) -> std::thread::Result<T> {
+    let outer = IN_FMI_CALL.with(|flag| flag.replace(true));
+    let result = catch_unwind(AssertUnwindSafe(f));
+    IN_FMI_CALL.with(|flag| flag.set(outer));
+    result
+}
+
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     payload
         .downcast_ref::<&str>()
@@ -112,19 +138,19 @@ unsafe fn guarded<M: Model>(
     call: Call,
     body: impl FnOnce(&mut Instance<M>, &mut Vec<*mut Snapshot<M>>) -> Result<Status, Failure>,
 ) -> fmi2Status {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let result = catching(|| {
         let Some(comp) = (unsafe { component::<M>(c) }) else {
             return Status::Error;
         };
         let Component { instance, states, .. } = comp;
         instance.run(call, |inst| body(inst, states)).unwrap_or_else(|s| s)
-    }));
+    });
     match result {
         Ok(s) => status(s),
         Err(payload) => {
             if let Some(comp) = unsafe { component::<M>(c) } {
                 let message = format!("{}: internal error: {}", call.name(), panic_message(&*payload));
-                let _ = catch_unwind(AssertUnwindSafe(|| comp.instance.fail(&message)));
+                let _ = catching(|| comp.instance.fail(&message));
             }
             status(Status::Error)
         }
@@ -174,7 +200,10 @@ pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
 }
 
+/// `fmi2Instantiate`; `cached` holds the model's GUID once computed (a
+/// static of the exporting crate).
 pub unsafe fn instantiate<M: Model>(
+    cached: &OnceLock<Result<Guid, ()>>,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
@@ -183,7 +212,8 @@ pub unsafe fn instantiate<M: Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    silence_caught_panics();
+    let result = catching(|| {
         if functions.is_null() || !functions.is_aligned() {
             return ptr::null_mut();
         }
@@ -217,11 +247,21 @@ pub unsafe fn instantiate<M: Model>(
             return ptr::null_mut();
         };
         let resources = unsafe { string(resource_location) };
-        if let Err(message) = Instance::<M>::check_instantiation(&name, fmu_type, &guid, resources.as_deref()) {
+        // The table's own check fails only for a model that should never have
+        // been packaged; the reason is not cached (it would need the heap).
+        let expected = match cached.get_or_init(|| xml::guid::<M>().map_err(|_| ())) {
+            Ok(expected) => *expected,
+            Err(()) => {
+                let why = xml::guid::<M>().err().unwrap_or_default();
+                log(Status::Error, "logStatusError", &format!("fmi2Instantiate: the model cannot be exported: {why}"));
+                return ptr::null_mut();
+            }
+        };
+        if let Err(message) = Instance::<M>::check_instantiation(&name, fmu_type, &guid, &expected, resources.as_deref()) {
             log(Status::Error, "logStatusError", &message);
             return ptr::null_mut();
         }
-        let instance = Instance::<M>::new(&name, log, logging_on != fmi2False);
+        let instance = Instance::<M>::new(&name, expected, log, logging_on != fmi2False);
         instance.trace(|| format!("fmi2Instantiate: instance \"{name}\" of {}", M::INFO.model_identifier));
         Box::into_raw(Box::new(Component {
             cookie: LIVE,
@@ -229,12 +269,12 @@ pub unsafe fn instantiate<M: Model>(
             states: Vec::new(),
         }))
         .cast()
-    }));
+    });
     result.unwrap_or(ptr::null_mut())
 }
 
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
+    let _ = catching(|| {
         if let Some(comp) = unsafe { component::<M>(c) } {
             comp.instance.trace(|| "fmi2FreeInstance".into());
             comp.cookie = FREED;
@@ -244,7 +284,7 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
             }
             drop(unsafe { Box::from_raw(c.cast::<Component<M>>()) });
         }
-    }));
+    });
 }
 
 pub unsafe fn set_debug_logging<M: Model>(
@@ -471,10 +511,10 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     size: *mut size_t,
 ) -> fmi2Status {
     unsafe {
-        guarded::<M>(c, Call::SerializedFMUstateSize, |_, states| {
+        guarded::<M>(c, Call::SerializedFMUstateSize, |inst, states| {
             let out = slice_mut(size, 1, "size")?;
             let known = Component::<M>::owns_in(states, state)?;
-            out[0] = Instance::<M>::serialize(&*known)?.len();
+            out[0] = inst.serialize(&*known)?.len();
             Ok(Status::Ok)
         })
     }
@@ -487,9 +527,9 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: size_t,
 ) -> fmi2Status {
     unsafe {
-        guarded::<M>(c, Call::SerializeFMUstate, |_, states| {
+        guarded::<M>(c, Call::SerializeFMUstate, |inst, states| {
             let known = Component::<M>::owns_in(states, state)?;
-            let data = Instance::<M>::serialize(&*known)?;
+            let data = inst.serialize(&*known)?;
             if size != data.len() {
                 return Err(format!(
                     "size = {size}, but the state serializes to {} bytes (fmi2SerializedFMUstateSize)",
@@ -510,10 +550,10 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        guarded::<M>(c, Call::DeSerializeFMUstate, |_, states| {
+        guarded::<M>(c, Call::DeSerializeFMUstate, |inst, states| {
             let data = slice(bytes.cast::<u8>(), size, "serializedState[]")?;
             let slot = slice_mut(state, 1, "FMUstate")?;
-            let snapshot = Instance::<M>::deserialize(data)?;
+            let snapshot = inst.deserialize(data)?;
             store_state(slot, states, snapshot)
         })
     }
@@ -588,8 +628,7 @@ pub unsafe fn do_step<M: Model>(
             inst.trace(|| {
                 format!("fmi2DoStep: currentCommunicationPoint = {current_point}, communicationStepSize = {step}")
             });
-            inst.do_step(current_point, step)?;
-            Ok(Status::Ok)
+            inst.do_step(current_point, step)
         })
     }
 }

@@ -1,7 +1,6 @@
 //! documentation/index.html, generated from the variable table.
 
-use super::variables::UNITS;
-use super::{Model, xml};
+use super::{Model, Row, capabilities, xml};
 
 /// Escapes text for HTML.
 pub fn escape(s: &str) -> String {
@@ -12,20 +11,23 @@ pub fn escape(s: &str) -> String {
 }
 
 /// A settable variable's start value and accepted values, as text ("" for others).
-fn start_and_accepted<S: Copy>(v: &super::Variable<S>) -> (String, String) {
+fn start_and_accepted<M: Model>(v: &Row<M>) -> (String, String) {
     match v.start {
         Some(start) => (format!("{start}"), v.validity.describe()),
         None => (String::new(), String::new()),
     }
 }
 
-/// The page: `body_html` (the model's own text) followed by the variable
-/// table and the FMU's capabilities.
-pub fn html<M: Model>(body_html: &str) -> String {
+/// The page: the model's own text ([`crate::ModelInfo::documentation`])
+/// followed by the variable table and the FMU's capabilities.
+pub fn html<M: Model>() -> Result<String, String> {
     let info = M::INFO;
+    let body_html = info.documentation;
+    let guid = xml::guid::<M>()?;
+    let caps = capabilities::<M>();
     let mut rows = String::new();
     for (vr, v) in M::variables().iter().enumerate() {
-        let (start, valid) = start_and_accepted(v);
+        let (start, valid) = start_and_accepted::<M>(v);
         rows += &format!(
             "<tr><td><code>{}</code></td><td>{vr}</td><td>{}</td><td>{}</td><td>{}</td><td>{start}</td><td>{valid}</td><td>{}</td></tr>\n",
             escape(v.name),
@@ -35,9 +37,29 @@ pub fn html<M: Model>(body_html: &str) -> String {
             escape(v.description)
         );
     }
-    let units: Vec<&str> = UNITS.iter().map(|(n, _)| *n).collect();
+    let mut units: Vec<&str> = M::variables().iter().filter(|v| v.ty() == crate::Type::Real).map(|v| v.unit).collect();
+    units.sort_unstable();
+    units.dedup();
+    let mut features = vec!["variable communication step size"];
+    let interpolation;
+    if caps.can_interpolate_inputs {
+        interpolation = format!("input interpolation with derivatives up to order {}", caps.max_input_derivative_order);
+        features.push(&interpolation);
+    }
+    let output_derivatives;
+    if caps.max_output_derivative_order > 0 {
+        output_derivatives = format!("output derivatives up to order {}", caps.max_output_derivative_order);
+        features.push(&output_derivatives);
+    }
+    if !caps.variable_step_size {
+        features[0] = "a fixed communication step size";
+    }
+    features.push("FMU state get/set and serialization");
+    if caps.provides_directional_derivative {
+        features.push("exact directional derivatives");
+    }
     let e = info.default_experiment;
-    format!(
+    Ok(format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{name}</title>
 <style>body{{font-family:sans-serif;max-width:60em;margin:2em auto;line-height:1.4}}
@@ -54,8 +76,7 @@ code{{background:#f4f4f4}}</style></head><body>
 <ul>
 <li>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, GUID <code>{guid}</code>.</li>
 <li>Default experiment: {start} s to {stop} s, step {step} s.</li>
-<li>Variable communication step size; input interpolation with derivatives up to order {max_in}; output derivatives up to order {max_out}.</li>
-<li>FMU state get/set and serialization; directional derivatives (exact, by forward-mode differentiation).</li>
+<li>Supports {features}.</li>
 <li>Needs no resources and no memory callbacks.</li>
 </ul>
 </body></html>
@@ -64,13 +85,11 @@ code{{background:#f4f4f4}}</style></head><body>
         description = escape(info.description),
         units = units.join(", "),
         id = info.model_identifier,
-        guid = xml::guid::<M>(),
         start = e.start_time,
         stop = e.stop_time,
         step = e.step_size,
-        max_in = info.max_input_derivative_order,
-        max_out = info.max_output_derivative_order,
-    )
+        features = features.join("; "),
+    ))
 }
 
 /// The variable table as Markdown, for the README.
@@ -79,7 +98,7 @@ pub fn markdown<M: Model>() -> String {
         "| name | vr | causality | unit | start | accepted | description |\n|---|---|---|---|---|---|---|\n",
     );
     for (vr, v) in M::variables().iter().enumerate() {
-        let (start, valid) = start_and_accepted(v);
+        let (start, valid) = start_and_accepted::<M>(v);
         let causality = match v.causality {
             super::Causality::Input => format!("input ({})", v.variability.as_str()),
             other => other.as_str().to_owned(),

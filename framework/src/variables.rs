@@ -1,6 +1,9 @@
 //! The variable table: one row per model variable, the single source of the
-//! modelDescription.xml, the get/set dispatch and the documentation.
+//! modelDescription.xml, the get/set dispatch and the documentation. A row
+//! carries the variable's accessors, so a variable is declared exactly once.
 //! A variable's value reference is its row index.
+
+use super::units::Unit;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -120,129 +123,201 @@ impl Type {
     }
 }
 
-/// One model variable.
-#[derive(Clone, Copy, Debug)]
-pub struct Variable<S: 'static> {
+/// A settable Real: where the model keeps it. Build it with [`field!`](crate::field)
+/// for a plain field, or by hand where setting it does more.
+pub struct Field<M: 'static> {
+    pub get: fn(&M) -> f64,
+    pub set: fn(&mut M, f64),
+}
+
+/// A settable Integer.
+pub struct IntegerField<M: 'static> {
+    pub get: fn(&M) -> i32,
+    pub set: fn(&mut M, i32),
+}
+
+/// How the framework reads and writes a variable.
+pub enum Access<M: 'static> {
+    Real {
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64)>,
+    },
+    Integer {
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32)>,
+    },
+}
+
+impl<M> Clone for Access<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M> Copy for Access<M> {}
+
+/// One model variable. `T` is the model's own tag for it (see
+/// [`Model::Tag`](crate::Model::Tag)).
+pub struct Variable<M: 'static, T: 'static> {
     pub name: &'static str,
-    pub ty: Type,
     pub description: &'static str,
     pub causality: Causality,
     pub variability: Variability,
-    /// Unit of a Real ("" for an Integer).
+    /// Unit of a Real ("" for an Integer), in the notation of [`crate::units`].
     pub unit: &'static str,
     /// Start value (parameters and inputs); an Integer's is integral.
     pub start: Option<f64>,
     pub validity: Validity,
-    /// Where the model keeps or computes the value.
-    pub slot: S,
-    /// For outputs: the inputs they depend on directly.
-    pub depends_on: &'static [S],
+    pub access: Access<M>,
+    pub tag: T,
+    /// For outputs: the names of the inputs they depend on directly.
+    pub depends_on: &'static [&'static str],
 }
 
-impl<S: Copy> Variable<S> {
-    /// A fixed parameter, set before initialization.
-    pub const fn parameter(
+impl<M, T: Copy> Clone for Variable<M, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M, T: Copy> Copy for Variable<M, T> {}
+
+impl<M, T: std::fmt::Debug> std::fmt::Debug for Variable<M, T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Variable")
+            .field("name", &self.name)
+            .field("causality", &self.causality)
+            .field("tag", &self.tag)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<M, T> Variable<M, T> {
+    const fn real(
         name: &'static str,
-        slot: S,
+        causality: Causality,
+        variability: Variability,
         unit: &'static str,
-        start: f64,
+        start: Option<f64>,
         validity: Validity,
+        access: Access<M>,
+        tag: T,
         description: &'static str,
     ) -> Self {
         Self {
             name,
-            ty: Type::Real,
             description,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
+            causality,
+            variability,
             unit,
-            start: Some(start),
+            start,
             validity,
-            slot,
+            access,
+            tag,
             depends_on: &[],
         }
+    }
+
+    /// A fixed parameter, set before initialization.
+    pub const fn parameter(
+        name: &'static str,
+        unit: &'static str,
+        start: f64,
+        validity: Validity,
+        field: Field<M>,
+        tag: T,
+        description: &'static str,
+    ) -> Self {
+        let access = Access::Real {
+            get: field.get,
+            set: Some(field.set),
+        };
+        let causality = Causality::Parameter;
+        Self::real(name, causality, Variability::Fixed, unit, Some(start), validity, access, tag, description)
     }
 
     pub const fn input(
         name: &'static str,
-        slot: S,
         variability: Variability,
         unit: &'static str,
         start: f64,
         validity: Validity,
+        field: Field<M>,
+        tag: T,
         description: &'static str,
     ) -> Self {
-        Self {
-            name,
-            ty: Type::Real,
-            description,
-            causality: Causality::Input,
-            variability,
-            unit,
-            start: Some(start),
-            validity,
-            slot,
-            depends_on: &[],
-        }
+        let access = Access::Real {
+            get: field.get,
+            set: Some(field.set),
+        };
+        Self::real(name, Causality::Input, variability, unit, Some(start), validity, access, tag, description)
     }
 
+    /// An output; `depends_on` names the inputs it depends on directly.
     pub const fn output(
         name: &'static str,
-        slot: S,
         variability: Variability,
         unit: &'static str,
-        depends_on: &'static [S],
+        get: fn(&M) -> f64,
+        tag: T,
+        depends_on: &'static [&'static str],
         description: &'static str,
     ) -> Self {
-        Self {
-            name,
-            ty: Type::Real,
-            description,
-            causality: Causality::Output,
-            variability,
-            unit,
-            start: None,
-            validity: Validity::Finite,
-            slot,
-            depends_on,
-        }
+        let access = Access::Real { get, set: None };
+        let mut v = Self::real(name, Causality::Output, variability, unit, None, Validity::Finite, access, tag, description);
+        v.depends_on = depends_on;
+        v
     }
 
-    pub const fn calculated(name: &'static str, slot: S, unit: &'static str, description: &'static str) -> Self {
-        Self {
-            name,
-            ty: Type::Real,
-            description,
-            causality: Causality::CalculatedParameter,
-            variability: Variability::Fixed,
-            unit,
-            start: None,
-            validity: Validity::Finite,
-            slot,
-            depends_on: &[],
-        }
+    pub const fn calculated(
+        name: &'static str,
+        unit: &'static str,
+        get: fn(&M) -> f64,
+        tag: T,
+        description: &'static str,
+    ) -> Self {
+        let access = Access::Real { get, set: None };
+        let (causality, variability) = (Causality::CalculatedParameter, Variability::Fixed);
+        Self::real(name, causality, variability, unit, None, Validity::Finite, access, tag, description)
     }
 
     /// A fixed Integer parameter in `[min, max]`.
     pub const fn integer_parameter(
         name: &'static str,
-        slot: S,
         start: i32,
         min: i32,
         max: i32,
+        field: IntegerField<M>,
+        tag: T,
         description: &'static str,
     ) -> Self {
         Self {
             name,
-            ty: Type::Integer,
             description,
             causality: Causality::Parameter,
             variability: Variability::Fixed,
             unit: "",
             start: Some(start as f64),
             validity: Validity::Range(min as f64, max as f64),
-            slot,
+            access: Access::Integer {
+                get: field.get,
+                set: Some(field.set),
+            },
+            tag,
             depends_on: &[],
+        }
+    }
+
+    pub fn ty(&self) -> Type {
+        match self.access {
+            Access::Real { .. } => Type::Real,
+            Access::Integer { .. } => Type::Integer,
+        }
+    }
+
+    /// The value as a Real (an Integer converted exactly).
+    pub fn value(&self, model: &M) -> f64 {
+        match self.access {
+            Access::Real { get, .. } => get(model),
+            Access::Integer { get, .. } => f64::from(get(model)),
         }
     }
 
@@ -268,29 +343,36 @@ impl<S: Copy> Variable<S> {
         self.causality == Causality::Input
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
     }
+
+    /// The unit's definition, or why it has none.
+    pub fn unit(&self) -> Result<Option<Unit>, String> {
+        if self.ty() == Type::Integer {
+            return Ok(None);
+        }
+        Unit::parse(self.unit)
+            .map(Some)
+            .map_err(|why| format!("variable {}: unit \"{}\": {why}", self.name, self.unit))
+    }
 }
 
-/// SI base-unit exponents of the units the models use, for `UnitDefinitions`:
-/// (name, kg, m, s, A, rad).
-pub const UNITS: &[(&str, [i32; 5])] = &[
-    ("1", [0, 0, 0, 0, 0]),
-    ("kg", [1, 0, 0, 0, 0]),
-    ("kg.m2", [1, 2, 0, 0, 0]),
-    ("m", [0, 1, 0, 0, 0]),
-    ("1/m", [0, -1, 0, 0, 0]),
-    ("s", [0, 0, 1, 0, 0]),
-    ("Hz", [0, 0, -1, 0, 0]),
-    ("rad/s", [0, 0, -1, 0, 1]),
-    ("m/s", [0, 1, -1, 0, 0]),
-    ("m/s2", [0, 1, -2, 0, 0]),
-    ("N", [1, 1, -2, 0, 0]),
-    ("N/m", [1, 0, -2, 0, 0]),
-    ("N.s/m", [1, 0, -1, 0, 0]),
-    ("N.m/A", [1, 2, -2, -1, 0]),
-    ("V.s/rad", [1, 2, -2, -1, -1]),
-    ("V", [1, 2, -3, -1, 0]),
-    ("A", [0, 0, 0, 1, 0]),
-    ("Ohm", [1, 2, -3, -2, 0]),
-    ("W", [1, 2, -3, 0, 0]),
-    ("J", [1, 2, -2, 0, 0]),
-];
+/// A [`Field`] for a plain Real field of the model: `field!(wheel.m_u)`.
+#[macro_export]
+macro_rules! field {
+    ($($path:ident).+) => {
+        $crate::Field {
+            get: |m| m.$($path).+,
+            set: |m, x| m.$($path).+ = x,
+        }
+    };
+}
+
+/// An [`IntegerField`] for a plain Integer field of the model.
+#[macro_export]
+macro_rules! integer_field {
+    ($($path:ident).+) => {
+        $crate::IntegerField {
+            get: |m| m.$($path).+,
+            set: |m, x| m.$($path).+ = x,
+        }
+    };
+}

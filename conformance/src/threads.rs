@@ -1,27 +1,25 @@
 //! Eight instances stepped concurrently on eight threads give bit-identical
 //! results to the same eight runs done one after the other: instances share
-//! nothing mutable (the GUID is computed once, behind a OnceLock).
-#![allow(unsafe_code)]
+//! nothing mutable.
 
-mod common;
-
-use ballscrew_ehsa::fmi::ffi::exports::*;
-use common::*;
+use crate::importer::OK;
+use crate::{Fmu, Roles, Target};
+use fmu_framework::capabilities;
 use std::sync::Barrier;
 
-/// One run: parameters, inputs and step sizes that differ by `i`, with an
+/// One run: a parameter, an input and step sizes that differ by `i`, with an
 /// FMU-state rollback and a serialization round trip on the way. Returns
 /// every value at the end, as bits, and the serialized final state.
-fn run(i: usize, barrier: Option<&Barrier>) -> (Vec<u64>, Vec<u8>) {
-    let masses = [24.0, 16.0, 200.0, 50.0, 24.0, 80.0, 120.0, 300.0];
-    let springs = [73320.0, 10795.0, 10795.0, 40000.0, 73320.0, 20000.0, 30000.0, 10795.0];
-    let fmu = Fmu::ready(&[
-        ("m", masses[i]),
-        ("k", springs[i]),
-        ("f", 1.0 + i as f64 * 0.7),
-        ("R_load", 10.0 + 60.0 * i as f64),
-        ("z0", 1e-3 * i as f64),
-    ]);
+fn run<T: Target>(i: usize, barrier: Option<&Barrier>) -> (Vec<u64>, Vec<u8>) {
+    let roles = Roles::of::<T>();
+    let fmu = Fmu::<T>::instantiate("thread");
+    let api = fmu.api();
+    if i % 2 == 1 {
+        assert_eq!(fmu.set_vr(roles.parameter, roles.other_value(roles.parameter)), OK);
+    }
+    assert_eq!(unsafe { (api.fmi2SetupExperiment)(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+    assert_eq!(unsafe { (api.fmi2EnterInitializationMode)(fmu.c) }, OK);
+    assert_eq!(unsafe { (api.fmi2ExitInitializationMode)(fmu.c) }, OK);
     let h = [1e-3, 2e-3, 5e-4, 1e-3, 1e-2, 1e-3, 3e-3, 7e-4][i];
     let wait = || {
         if let Some(b) = barrier {
@@ -29,14 +27,18 @@ fn run(i: usize, barrier: Option<&Barrier>) -> (Vec<u64>, Vec<u8>) {
         }
     };
     wait();
+    let base = roles.other_value(roles.input);
     for block in 0..10 {
         // Inputs and their derivatives change between blocks.
-        assert_eq!(fmu.set("a_base", (block as f64 * 0.3 + i as f64).sin()), OK);
-        let rate = 0.1 * block as f64;
-        assert_eq!(
-            unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr("a_base"), 1, &1, &rate) },
-            OK
-        );
+        let value = base * (1.0 + 0.1 * ((block as f64 * 0.3 + i as f64).sin()).abs());
+        assert_eq!(fmu.set_vr(roles.input, value), OK, "{:?}", fmu.log.messages());
+        if let (Some(input), true) = (roles.continuous_input, capabilities::<T::M>().can_interpolate_inputs) {
+            let rate = 0.1 * block as f64;
+            assert_eq!(
+                unsafe { (api.fmi2SetRealInputDerivatives)(fmu.c, &input, 1, &1, &rate) },
+                OK
+            );
+        }
         fmu.run(100, h);
         if block == 4 {
             // Save, run on, roll back, run again: the same as without.
@@ -44,7 +46,7 @@ fn run(i: usize, barrier: Option<&Barrier>) -> (Vec<u64>, Vec<u8>) {
             let bytes = fmu.serialize(saved);
             fmu.run(50, h);
             let copy = fmu.deserialize(&bytes).expect("own state deserializes");
-            assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, copy) }, OK);
+            assert_eq!(unsafe { (api.fmi2SetFMUstate)(fmu.c, copy) }, OK);
         }
         wait();
     }
@@ -52,16 +54,15 @@ fn run(i: usize, barrier: Option<&Barrier>) -> (Vec<u64>, Vec<u8>) {
     (values, fmu.serialized_now())
 }
 
-#[test]
-fn eight_threads_equal_eight_serial_runs() {
-    let serial: Vec<_> = (0..8).map(|i| run(i, None)).collect();
+pub fn eight_threads_equal_eight_serial_runs<T: Target>() {
+    let serial: Vec<_> = (0..8).map(|i| run::<T>(i, None)).collect();
     let barrier = Barrier::new(8);
     let parallel: Vec<_> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..8)
             .map(|i| {
                 scope.spawn({
                     let barrier = &barrier;
-                    move || run(i, Some(barrier))
+                    move || run::<T>(i, Some(barrier))
                 })
             })
             .collect();
@@ -73,21 +74,20 @@ fn eight_threads_equal_eight_serial_runs() {
     }
     // And the eight runs are really different runs.
     for i in 1..8 {
-        assert_ne!(serial[0].0, serial[i].0);
+        assert_ne!(serial[0].1, serial[i].1);
     }
 }
 
-#[test]
-fn concurrent_instantiation_and_free() {
+pub fn concurrent_instantiation_and_free<T: Target>() {
     // Instances made and freed on many threads at once, each stepping a
     // little: no interference, no crash.
     std::thread::scope(|scope| {
-        for t in 0..8 {
+        for _ in 0..8 {
             scope.spawn(move || {
-                for n in 0..50 {
-                    let fmu = Fmu::ready(&[("R_load", 10.0 + (t * 50 + n) as f64)]);
+                for _ in 0..50 {
+                    let fmu = Fmu::<T>::ready(&[]);
                     fmu.run(5, 1e-3);
-                    assert!(fmu.get("E_load") > 0.0);
+                    assert!(fmu.get_all().iter().all(|x| x.is_finite()));
                 }
             });
         }

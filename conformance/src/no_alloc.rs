@@ -1,0 +1,147 @@
+//! No heap allocation on the step path: with the counting allocator of the
+//! suite's test binary, `fmi2DoStep`, `fmi2GetReal` of every output,
+//! `fmi2SetReal` of the inputs, `fmi2SetRealInputDerivatives`,
+//! `fmi2GetDirectionalDerivative`, `fmi2GetRealOutputDerivatives` and
+//! in-place FMU state get/set make none after a warm-up: an FMU stepped a
+//! million times a run must not touch the allocator in its inner loop.
+
+use crate::alloc::allocations;
+use crate::importer::OK;
+use crate::{Fmu, Roles, Target};
+use fmu_framework::capabilities;
+use fmu_framework::ffi::fmi2FMUstate;
+
+pub fn the_counter_counts<T: Target>() {
+    assert_eq!(allocations(|| drop(std::hint::black_box(vec![1u8; 10]))), 1);
+    assert_eq!(allocations(|| {}), 0);
+}
+
+pub fn do_step_allocates_nothing<T: Target>() {
+    let fmu = Fmu::<T>::ready(&[]);
+    let api = fmu.api();
+    fmu.run(100, 1e-3); // warm-up: what a model caches for 1 ms is built
+    let t0 = fmu.time();
+    let n = allocations(|| {
+        for i in 0..10_000 {
+            let t = t0 + i as f64 * 1e-3;
+            let next = t0 + (i + 1) as f64 * 1e-3;
+            assert_eq!(unsafe { (api.fmi2DoStep)(fmu.c, t, next - t, 1) }, OK);
+        }
+    });
+    assert_eq!(n, 0, "allocations in 10,000 fmi2DoStep at 1 ms");
+    // Alternating step sizes (after one of each as warm-up).
+    let mut t = fmu.time();
+    for h in [2.5e-3, 1e-3] {
+        assert_eq!(unsafe { (api.fmi2DoStep)(fmu.c, t, h, 1) }, OK);
+        t += h;
+    }
+    let n = allocations(|| {
+        for i in 0..1_000 {
+            let h = if i % 2 == 0 { 1e-3 } else { 2.5e-3 };
+            assert_eq!(unsafe { (api.fmi2DoStep)(fmu.c, t, h, 1) }, OK);
+            t += h;
+        }
+    });
+    assert_eq!(n, 0, "allocations in 1,000 fmi2DoStep of alternating sizes");
+}
+
+pub fn get_and_set_allocate_nothing<T: Target>() {
+    let roles = Roles::of::<T>();
+    let fmu = Fmu::<T>::ready(&[]);
+    let api = fmu.api();
+    fmu.run(10, 1e-3);
+    let vrs = &roles.outputs;
+    let mut values = vec![0.0; vrs.len()];
+    let out = values.as_mut_ptr();
+    let get = || unsafe { (api.fmi2GetReal)(fmu.c, vrs.as_ptr(), vrs.len(), out) };
+    assert_eq!(get(), OK); // warm-up
+    let n = allocations(|| {
+        for _ in 0..10_000 {
+            assert_eq!(get(), OK);
+        }
+    });
+    assert_eq!(n, 0, "allocations in 10,000 fmi2GetReal of all {} outputs", vrs.len());
+    let inputs = &roles.inputs;
+    let values: Vec<f64> = inputs.iter().map(|&vr| roles.other_value(vr)).collect();
+    let n = allocations(|| {
+        for _ in 0..10_000 {
+            assert_eq!(
+                unsafe { (api.fmi2SetReal)(fmu.c, inputs.as_ptr(), inputs.len(), values.as_ptr()) },
+                OK
+            );
+        }
+    });
+    assert_eq!(n, 0, "allocations in 10,000 fmi2SetReal of all {} inputs", inputs.len());
+    if capabilities::<T::M>().max_output_derivative_order > 0 {
+        let n = allocations(|| {
+            for _ in 0..10_000 {
+                let mut d = 0.0;
+                assert_eq!(
+                    unsafe { (api.fmi2GetRealOutputDerivatives)(fmu.c, &roles.output, 1, &1, &mut d) },
+                    OK
+                );
+            }
+        });
+        assert_eq!(n, 0, "allocations in 10,000 fmi2GetRealOutputDerivatives");
+    }
+}
+
+pub fn input_derivatives_allocate_nothing<T: Target>() {
+    let roles = Roles::of::<T>();
+    let (Some(input), true) = (roles.continuous_input, capabilities::<T::M>().can_interpolate_inputs) else {
+        return;
+    };
+    let fmu = Fmu::<T>::ready(&[]);
+    let api = fmu.api();
+    fmu.run(10, 1e-3);
+    let n = allocations(|| {
+        for i in 0..10_000 {
+            let rate = 1e-3 * i as f64;
+            assert_eq!(
+                unsafe { (api.fmi2SetRealInputDerivatives)(fmu.c, &input, 1, &1, &rate) },
+                OK
+            );
+        }
+    });
+    assert_eq!(n, 0, "allocations in 10,000 fmi2SetRealInputDerivatives");
+}
+
+pub fn directional_derivatives_allocate_nothing<T: Target>() {
+    let roles = Roles::of::<T>();
+    let (Some((unknown, known)), true) = (roles.dependency, Roles::provides_directional_derivative::<T>()) else {
+        return;
+    };
+    let fmu = Fmu::<T>::ready(&[]);
+    let api = fmu.api();
+    fmu.run(10, 1e-3);
+    let n = allocations(|| {
+        for _ in 0..10_000 {
+            let mut d = 0.0;
+            assert_eq!(
+                unsafe { (api.fmi2GetDirectionalDerivative)(fmu.c, &unknown, 1, &known, 1, &1.0, &mut d) },
+                OK
+            );
+        }
+    });
+    assert_eq!(n, 0, "allocations in 10,000 fmi2GetDirectionalDerivative");
+}
+
+pub fn fmu_state_in_place_allocates_nothing<T: Target>() {
+    // An FMU state updated in place (fmi2GetFMUstate into a slot holding one
+    // of ours) and restored: both copies of the model.
+    let fmu = Fmu::<T>::ready(&[]);
+    let api = fmu.api();
+    fmu.run(10, 1e-3);
+    let mut s: fmi2FMUstate = fmu.state();
+    // Warm-up: a model's derived data (caches) exists in both.
+    assert_eq!(unsafe { (api.fmi2SetFMUstate)(fmu.c, s) }, OK);
+    fmu.run(1, 1e-3);
+    assert_eq!(unsafe { (api.fmi2GetFMUstate)(fmu.c, &mut s) }, OK);
+    let n = allocations(|| {
+        for _ in 0..1_000 {
+            assert_eq!(unsafe { (api.fmi2GetFMUstate)(fmu.c, &mut s) }, OK);
+            assert_eq!(unsafe { (api.fmi2SetFMUstate)(fmu.c, s) }, OK);
+        }
+    });
+    assert_eq!(n, 0, "allocations in 1,000 in-place fmi2GetFMUstate + fmi2SetFMUstate");
+}

@@ -1,0 +1,1 @@
+fmu_conformance::suite!(quarter_car_road);

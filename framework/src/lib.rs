@@ -1,0 +1,189 @@
+//! An FMI 2.0 Co-Simulation framework. A model implements [`Model`] (its
+//! variable table and its equations, in safe Rust) and exports itself with
+//! one line, [`export_fmi2!`]. The framework provides the state machine and
+//! argument checks ([`instance`]), the modelDescription.xml ([`xml`]), the
+//! documentation ([`docs`]), the units ([`units`]) and the C API ([`ffi`],
+//! the only place with `unsafe` and C types).
+
+#![deny(unsafe_code)]
+
+pub mod docs;
+#[allow(unsafe_code)]
+pub mod ffi;
+pub mod instance;
+pub mod units;
+pub mod variables;
+pub mod xml;
+
+pub use instance::{Instance, Snapshot, State, Status};
+pub use variables::{Access, Causality, Field, IntegerField, Type, Validity, Variability, Variable};
+
+use serde::{Serialize, de::DeserializeOwned};
+use std::fmt::Debug;
+
+/// The experiment a model suggests (`DefaultExperiment`).
+#[derive(Clone, Copy, Debug)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub tolerance: f64,
+    pub step_size: f64,
+}
+
+/// What the modelDescription says about a model besides its variables and
+/// what the model's implementation of [`Model`] declares.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub default_experiment: DefaultExperiment,
+    /// The model's part of documentation/index.html (HTML).
+    pub documentation: &'static str,
+    /// Whether `fmi2DoStep` takes any step size (`canHandleVariableCommunicationStepSize`).
+    pub variable_step_size: bool,
+}
+
+/// A row of `M`'s variable table.
+pub type Row<M> = Variable<M, <M as Model>::Tag>;
+
+/// How a step ended. Warning and Discard carry the message for the log.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Step {
+    Ok,
+    /// Completed, with something the user should know.
+    Warning(String),
+    /// Not completed: the model stays at the last time it reached
+    /// (`fmi2LastSuccessfulTime`), and the importer may retry from a saved
+    /// FMU state or with a smaller step.
+    Discard(String),
+    Error(String),
+}
+
+/// Accepting `fmi2SetRealInputDerivatives`: inputs as polynomials over the
+/// next step (`canInterpolateInputs`).
+pub struct InputDerivatives<M: Model> {
+    /// Highest order accepted (`maxInputDerivativeOrder`... which FMI 2.0 CS
+    /// implies by `canInterpolateInputs`; orders above are refused).
+    pub max_order: usize,
+    /// Why a value is refused, if it is; checked for the whole call before
+    /// any value is applied.
+    pub check: fn(&M, &Row<M>, usize, f64) -> Result<(), String>,
+    pub set: fn(&mut M, &Row<M>, usize, f64),
+}
+
+/// Answering `fmi2GetRealOutputDerivatives` (`maxOutputDerivativeOrder`).
+pub struct OutputDerivatives<M: Model> {
+    pub max_order: usize,
+    pub get: fn(&M, &Row<M>, usize) -> f64,
+}
+
+/// `fmi2GetDirectionalDerivative` (`providesDirectionalDerivative`):
+/// `out_i = sum_j d unknown_i / d known_j * seed_j`, for value references the
+/// framework has checked (unknowns: outputs, and calculated parameters in
+/// Initialization Mode; knowns: inputs, and parameters in Initialization
+/// Mode). Must not allocate.
+pub type DirectionalDerivative<M> = fn(&M, &[u32], &[u32], &[f64], &mut [f64]);
+
+/// A model the framework can export. The framework checks value references,
+/// types, causalities, the FMI state and every value against the table's
+/// [`Validity`] before it calls into the model. The capabilities written to
+/// modelDescription.xml follow from what the model provides here.
+pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    /// The model's own label of a variable, for its batch getter and its
+    /// derivatives (`()` where the accessors suffice).
+    type Tag: Copy + PartialEq + Debug + Send + Sync + 'static;
+
+    const INFO: ModelInfo;
+
+    /// The variable table; a variable's value reference is its index.
+    fn variables() -> &'static [Row<Self>];
+
+    /// A model with every variable at its start value.
+    fn new() -> Self;
+
+    /// Several Real values at once (`vrs` checked to be Reals); a model may
+    /// override this to share work between them. Must not allocate.
+    fn get_reals(&self, vrs: &[u32], out: &mut [f64]) {
+        let table = Self::variables();
+        for (&vr, value) in vrs.iter().zip(out) {
+            *value = table[vr as usize].value(self);
+        }
+    }
+
+    /// Cross-variable checks and set-up at `fmi2ExitInitializationMode`.
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// (Re)starts the run at `start_time` (`fmi2EnterInitializationMode`).
+    fn start(&mut self, start_time: f64);
+
+    /// The model's current time.
+    fn time(&self) -> f64;
+
+    /// Advances from `time` (the importer's communication point, already
+    /// checked to be the model's time) by `step > 0`. Must not allocate on
+    /// success.
+    fn do_step(&mut self, time: f64, step: f64) -> Step;
+
+    /// Internal consistency of the state (after every step, and of a
+    /// deserialized state beyond the table checks).
+    fn check_state(&self) -> Result<(), String>;
+
+    const INPUT_DERIVATIVES: Option<InputDerivatives<Self>> = None;
+    const OUTPUT_DERIVATIVES: Option<OutputDerivatives<Self>> = None;
+    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = None;
+}
+
+/// Capabilities as the modelDescription states them, derived from the model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Capabilities {
+    pub can_interpolate_inputs: bool,
+    pub max_input_derivative_order: usize,
+    pub max_output_derivative_order: usize,
+    pub provides_directional_derivative: bool,
+    pub variable_step_size: bool,
+}
+
+pub fn capabilities<M: Model>() -> Capabilities {
+    let input = M::INPUT_DERIVATIVES.map_or(0, |d| d.max_order);
+    Capabilities {
+        can_interpolate_inputs: input > 0,
+        max_input_derivative_order: input,
+        max_output_derivative_order: M::OUTPUT_DERIVATIVES.map_or(0, |d| d.max_order),
+        provides_directional_derivative: M::DIRECTIONAL_DERIVATIVE.is_some(),
+        variable_step_size: M::INFO.variable_step_size,
+    }
+}
+
+/// Checks the table once: unique names, known units, dependencies that name
+/// inputs, start values that pass their own checks. The XML generator and
+/// the conformance suite call it; a model that fails it is not exported.
+pub fn check_table<M: Model>() -> Result<(), String> {
+    let table = M::variables();
+    for (i, v) in table.iter().enumerate() {
+        if table[..i].iter().any(|w| w.name == v.name) {
+            return Err(format!("variable {} is declared twice", v.name));
+        }
+        v.unit()?;
+        for dep in v.depends_on {
+            match table.iter().find(|w| w.name == *dep) {
+                Some(w) if w.causality == Causality::Input => {}
+                Some(_) => return Err(format!("{} depends on {dep}, which is not an input", v.name)),
+                None => return Err(format!("{} depends on {dep}, which is not a variable", v.name)),
+            }
+        }
+        if let Some(start) = v.start
+            && let Err(why) = v.validity.check(start)
+        {
+            return Err(format!("start value {start} of {}: {why}", v.name));
+        }
+        if v.depends_on.len() > 0 && v.causality != Causality::Output {
+            return Err(format!("{} is not an output but lists dependencies", v.name));
+        }
+    }
+    Ok(())
+}
