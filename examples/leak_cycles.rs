@@ -16,7 +16,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use ballscrew_ehsa::fmi::ffi::exports::*;
+use ballscrew_ehsa::fmi2::*;
 use ballscrew_ehsa::fmi::ffi::fmi2FMUstate;
 use common::*;
 use std::ptr;

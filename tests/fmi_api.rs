@@ -7,7 +7,7 @@ mod common;
 
 use ballscrew_ehsa::ExportedModel;
 use ballscrew_ehsa::fmi::Model;
-use ballscrew_ehsa::fmi::ffi::exports::*;
+use ballscrew_ehsa::fmi2::*;
 use ballscrew_ehsa::fmi::ffi::fmi2FMUstate;
 use ballscrew_ehsa::physics::{Params, SineResponse};
 use common::*;

@@ -119,7 +119,12 @@ pub const README_END: &str = "<!-- variables:end -->";
 
 /// `readme` with the text between the markers replaced by [`markdown`].
 pub fn readme_with_table<M: Model>(readme: &str) -> Option<String> {
+    readme_with(readme, &markdown::<M>())
+}
+
+/// `readme` with the text between the markers replaced by `table`.
+pub fn readme_with(readme: &str, table: &str) -> Option<String> {
     let start = readme.find(README_BEGIN)? + README_BEGIN.len();
     let end = readme[start..].find(README_END)? + start;
-    Some(format!("{}{}{}", &readme[..start], markdown::<M>(), &readme[end..]))
+    Some(format!("{}{table}{}", &readme[..start], &readme[end..]))
 }

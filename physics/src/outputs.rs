@@ -176,7 +176,7 @@ pub fn time_derivatives(p: &Params, u: &Inputs, input_rates: &Inputs, at: &Point
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Dual;
+    use crate::Dual;
 
     fn point() -> Point<f64> {
         Point {

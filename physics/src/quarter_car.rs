@@ -69,8 +69,8 @@ pub fn zuo_zhang_power(k_t: f64, gd_n0: f64, speed: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::harmonic::HarmonicSystem;
-    use crate::physics::road::Road;
+    use crate::harmonic::HarmonicSystem;
+    use crate::road::Road;
 
     #[test]
     fn damper_power_on_a_white_velocity_road_is_zuo_zhangs() {

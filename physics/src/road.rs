@@ -133,17 +133,25 @@ impl Road {
             .sum()
     }
 
-    /// The window edges strictly inside `(t0, t1)`, sorted.
+    /// The window edges strictly inside `(t0, t1)`, sorted, without repeats.
     pub fn edges(&self, t0: f64, t1: f64) -> Vec<f64> {
-        let mut edges: Vec<f64> = self
-            .cosines
+        let mut edges = Vec::new();
+        let mut t = t0;
+        while let Some(edge) = self.next_edge(t, t1) {
+            edges.push(edge);
+            t = edge;
+        }
+        edges
+    }
+
+    /// The smallest window edge strictly inside `(after, before)`, by a scan
+    /// of the cosines: no allocation.
+    pub fn next_edge(&self, after: f64, before: f64) -> Option<f64> {
+        self.cosines
             .iter()
             .flat_map(|c| [c.start, c.end])
-            .filter(|&t| t > t0 && t < t1)
-            .collect();
-        edges.sort_by(f64::total_cmp);
-        edges.dedup();
-        edges
+            .filter(|&t| t > after && t < before)
+            .min_by(f64::total_cmp)
     }
 }
 
@@ -159,6 +167,26 @@ mod tests {
         assert!((peak - 0.1).abs() < 1e-15 && rate.abs() < 1e-12);
         assert!(road.at(0.4).0.abs() < 1e-15 && road.at(0.6).0 == 0.0);
         assert_eq!(road.edges(0.0, 1.0), vec![0.4, 0.6]);
+    }
+
+    #[test]
+    fn next_edge_walks_the_edges_in_order() {
+        // Two overlapping bumps and an unwindowed cosine: the edges in order,
+        // each once, strictly inside the interval.
+        let mut road = Road::bump(0.1, 2.0, 4.0, 10.0);
+        road.cosines.extend(Road::bump(0.1, 4.0, 5.0, 10.0).cosines);
+        road.cosines.extend(Road::sine(0.01, 3.0, 10.0).cosines);
+        let mut t = f64::NEG_INFINITY;
+        let mut seen = Vec::new();
+        while let Some(edge) = road.next_edge(t, f64::INFINITY) {
+            seen.push(edge);
+            t = edge;
+        }
+        assert_eq!(seen, vec![0.4, 0.5, 0.6, 0.9]);
+        assert_eq!(road.next_edge(0.4, 0.6), Some(0.5));
+        assert_eq!(road.next_edge(0.4, 0.5), None);
+        assert_eq!(road.edges(0.4, 0.9), vec![0.5, 0.6]);
+        assert_eq!(road.next_edge(f64::NAN, 1.0), None);
     }
 
     #[test]

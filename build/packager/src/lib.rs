@@ -1,10 +1,15 @@
-//! Packaging of the BallScrewEHSA FMU and generation of the committed files.
+//! `cargo fmu`: finds the workspace's FMU crates (members with a
+//! `[package.metadata.fmu]` table), builds their `cdylib`s in one release
+//! build, reads each binary's generated files from the binary itself
+//! (`fmu_framework::ffi::describe_library`) and writes the `.fmu` archives.
+//! It links no model: two models' `fmi2*` symbols cannot share one program.
 
-use ballscrew_ehsa::ExportedModel;
-use ballscrew_ehsa::fmi::{Model, xml};
+#![forbid(unsafe_code)]
+
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
 
 /// The repository root (two levels above this crate).
 pub fn root() -> PathBuf {
@@ -14,23 +19,140 @@ pub fn root() -> PathBuf {
         .expect("repository root")
 }
 
-/// Committed copy of the model description.
-pub const COMMITTED_XML: &str = "modelDescription/modelDescription.xml";
 /// Committed C header of the exported functions.
 pub const COMMITTED_HEADER: &str = "build/BallScrewEHSA.h";
 
-pub fn model_description() -> String {
-    xml::model_description::<ExportedModel>()
+/// One FMU crate of the workspace.
+#[derive(Clone, Debug)]
+pub struct FmuCrate {
+    pub package: String,
+    pub manifest_dir: PathBuf,
+    /// Where its committed modelDescription.xml lives, relative to `manifest_dir`.
+    pub committed_description: PathBuf,
+    /// Whether the workspace README carries its variable table.
+    pub readme_table: bool,
 }
 
-/// The C header of the exported `fmi2*` functions, by cbindgen. The FMI
-/// types themselves come from the standard's headers, so that compiling both
-/// together checks every signature against the standard.
+/// The workspace's FMU crates, from `cargo metadata`.
+pub fn fmu_crates(cargo: &str, root: &Path) -> Result<Vec<FmuCrate>, String> {
+    let output = Command::new(cargo)
+        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .current_dir(root)
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
+    if !output.status.success() {
+        return Err("cargo metadata failed".into());
+    }
+    let metadata: serde_json::Value =
+        serde_json::from_slice(&output.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
+    let mut found = Vec::new();
+    for package in metadata["packages"].as_array().into_iter().flatten() {
+        let Some(fmu) = package["metadata"].get("fmu") else { continue };
+        let manifest = PathBuf::from(package["manifest_path"].as_str().unwrap_or_default());
+        found.push(FmuCrate {
+            package: package["name"].as_str().unwrap_or_default().to_owned(),
+            manifest_dir: manifest.parent().map(Path::to_path_buf).unwrap_or_default(),
+            committed_description: PathBuf::from(
+                fmu["committed-description"]
+                    .as_str()
+                    .unwrap_or("modelDescription/modelDescription.xml"),
+            ),
+            readme_table: fmu["readme-table"].as_bool().unwrap_or(false),
+        });
+    }
+    found.sort_by(|a, b| a.package.cmp(&b.package));
+    Ok(found)
+}
+
+/// Builds the release `cdylib`s of `crates` in one cargo call (so that a
+/// second call with nothing changed does nothing) and returns each library.
+pub fn build(cargo: &str, root: &Path, crates: &[FmuCrate]) -> Result<Vec<PathBuf>, String> {
+    let mut command = Command::new(cargo);
+    command.args(["build", "--release", "--lib", "--message-format=json-render-diagnostics"]);
+    for c in crates {
+        command.args(["-p", &c.package]);
+    }
+    let output = command
+        .current_dir(root)
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run cargo build: {e}"))?;
+    if !output.status.success() {
+        return Err("cargo build --release failed".into());
+    }
+    let (_, prefix, suffix) = platform();
+    let mut libraries = Vec::new();
+    for c in crates {
+        let lib_name = c.package.replace('-', "_");
+        let wanted = format!("{prefix}{lib_name}.{suffix}");
+        let library = output
+            .stdout
+            .split(|&b| b == b'\n')
+            .filter_map(|line| serde_json::from_slice::<serde_json::Value>(line).ok())
+            .filter(|m| m["reason"] == "compiler-artifact")
+            .flat_map(|m| m["filenames"].as_array().cloned().unwrap_or_default())
+            .filter_map(|f| f.as_str().map(PathBuf::from))
+            .find(|f| f.file_name().is_some_and(|n| n == wanted.as_str()))
+            .ok_or_else(|| format!("cargo built no {wanted} for {}", c.package))?;
+        libraries.push(library);
+    }
+    Ok(libraries)
+}
+
+/// The FMI 2.0 platform folder and library prefix and suffix of this machine.
+pub fn platform() -> (&'static str, &'static str, &'static str) {
+    match std::env::consts::OS {
+        "macos" => ("darwin64", "lib", "dylib"),
+        "windows" => ("win64", "", "dll"),
+        _ => ("linux64", "lib", "so"),
+    }
+}
+
+/// The `modelIdentifier` of a modelDescription.xml.
+pub fn model_identifier(description: &str) -> Result<&str, String> {
+    let key = "modelIdentifier=\"";
+    let start = description.find(key).ok_or("the description has no modelIdentifier")? + key.len();
+    let end = description[start..].find('"').ok_or("unterminated modelIdentifier")? + start;
+    Ok(&description[start..end])
+}
+
+/// Writes the `.fmu` (a zip) for the library at `library` with its description.
+pub fn package(identifier: &str, description: &fmu_framework::ffi::Described, library: &Path, fmu: &Path) -> std::io::Result<()> {
+    let (folder, _, suffix) = platform();
+    let binary = fs::read(library)?;
+    if let Some(parent) = fmu.parent() {
+        fs::create_dir_all(parent)?;
+    }
+    let mut zip = zip::ZipWriter::new(fs::File::create(fmu)?);
+    let file = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let entries: [(String, &[u8], u32); 3] = [
+        ("modelDescription.xml".into(), description.model_description.as_bytes(), 0o644),
+        (format!("binaries/{folder}/{identifier}.{suffix}"), &binary, 0o755),
+        ("documentation/index.html".into(), description.documentation.as_bytes(), 0o644),
+    ];
+    for (name, data, mode) in entries {
+        zip.start_file(name, file.unix_permissions(mode))
+            .map_err(std::io::Error::other)?;
+        zip.write_all(data)?;
+    }
+    zip.finish().map_err(std::io::Error::other)?;
+    Ok(())
+}
+
+/// The C header of the framework's exported function types, by cbindgen,
+/// prefixed `rs_` so that it compiles beside the standard's headers, which
+/// supply the FMI types: tests/c/harness.c checks each of our function types
+/// against the standard's `fmi2...TYPE`.
 pub fn header(root: &Path) -> String {
     let config = cbindgen::Config {
         language: cbindgen::Language::C,
-        include_guard: Some("BALLSCREW_EHSA_H".into()),
-        header: Some("/* Generated by cbindgen from src/fmi/ffi (cargo fmu --write-generated); do not edit. */".into()),
+        include_guard: Some("FMU_FRAMEWORK_FMI2_H".into()),
+        header: Some(
+            "/* Generated by cbindgen from framework/src/ffi (cargo fmu --write-generated); do not edit. */".into(),
+        ),
         sys_includes: vec![
             "fmi2TypesPlatform.h".into(),
             "fmi2FunctionTypes.h".into(),
@@ -39,6 +161,7 @@ pub fn header(root: &Path) -> String {
         no_includes: true,
         usize_is_size_t: true,
         export: cbindgen::ExportConfig {
+            prefix: Some("rs_".into()),
             exclude: [
                 "fmi2Component",
                 "fmi2ComponentEnvironment",
@@ -60,6 +183,8 @@ pub fn header(root: &Path) -> String {
                 "fmi2CallbackFunctions",
                 "fmi2True",
                 "fmi2False",
+                "Api",
+                "Described",
             ]
             .map(String::from)
             .to_vec(),
@@ -67,7 +192,7 @@ pub fn header(root: &Path) -> String {
         },
         ..Default::default()
     };
-    let ffi = root.join("src/fmi/ffi");
+    let ffi = root.join("framework/src/ffi");
     let mut out = Vec::new();
     cbindgen::Builder::new()
         .with_config(config)
@@ -77,86 +202,4 @@ pub fn header(root: &Path) -> String {
         .expect("cbindgen reads the FFI layer")
         .write(&mut out);
     String::from_utf8(out).expect("cbindgen writes UTF-8")
-}
-
-/// The FMI 2.0 platform folder and library suffix of this machine.
-pub fn platform() -> (&'static str, &'static str, &'static str) {
-    match std::env::consts::OS {
-        "macos" => ("darwin64", "lib", "dylib"),
-        "windows" => ("win64", "", "dll"),
-        _ => ("linux64", "lib", "so"),
-    }
-}
-
-/// The documentation page of the FMU.
-pub fn documentation() -> String {
-    ballscrew_ehsa::fmi::docs::html::<ExportedModel>(ballscrew_ehsa::ehsa::DOCUMENTATION)
-}
-
-/// One FMU this workspace builds.
-pub struct Fmu {
-    pub identifier: &'static str,
-    pub model_description: fn() -> String,
-    pub documentation: fn() -> String,
-    /// `cargo build` arguments after `build --release`.
-    pub cargo_args: &'static [&'static str],
-    /// The built library, relative to the profile's target folder, less prefix and suffix.
-    pub artifact: &'static str,
-}
-
-/// The FMUs, in build order: the QuarterCarRoad build rebuilds the library
-/// without its exports, so BallScrewEHSA's own build comes last.
-pub fn fmus() -> [Fmu; 2] {
-    use ballscrew_ehsa::quarter_car::QuarterCarRoad;
-    [
-        Fmu {
-            identifier: QuarterCarRoad::INFO.model_identifier,
-            model_description: xml::model_description::<QuarterCarRoad>,
-            documentation: || {
-                ballscrew_ehsa::fmi::docs::html::<QuarterCarRoad>(ballscrew_ehsa::quarter_car::DOCUMENTATION)
-            },
-            cargo_args: &[
-                "--example",
-                "quarter_car_road",
-                "--no-default-features",
-                "--features",
-                "quarter-car-fmu",
-            ],
-            artifact: "examples/quarter_car_road",
-        },
-        Fmu {
-            identifier: ExportedModel::INFO.model_identifier,
-            model_description,
-            documentation,
-            cargo_args: &["--lib", "-p", "ballscrew_ehsa"],
-            artifact: "ballscrew_ehsa",
-        },
-    ]
-}
-
-/// Writes the `.fmu` (a zip) of `spec` from the built library at `library`.
-pub fn package(spec: &Fmu, library: &Path, fmu: &Path) -> std::io::Result<()> {
-    let identifier = spec.identifier;
-    let (folder, _, suffix) = platform();
-    let binary = fs::read(library)?;
-    if let Some(parent) = fmu.parent() {
-        fs::create_dir_all(parent)?;
-    }
-    let mut zip = zip::ZipWriter::new(fs::File::create(fmu)?);
-    let file = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    let (description, documentation) = ((spec.model_description)(), (spec.documentation)());
-    let entries: [(String, &[u8], u32); 3] = [
-        ("modelDescription.xml".into(), description.as_bytes(), 0o644),
-        (format!("binaries/{folder}/{identifier}.{suffix}"), &binary, 0o755),
-        ("documentation/index.html".into(), documentation.as_bytes(), 0o644),
-    ];
-    for (name, data, mode) in entries {
-        zip.start_file(name, file.unix_permissions(mode))
-            .map_err(std::io::Error::other)?;
-        zip.write_all(data)?;
-    }
-    zip.finish().map_err(std::io::Error::other)?;
-    Ok(())
 }

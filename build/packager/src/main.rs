@@ -1,69 +1,79 @@
-//! `cargo fmu [--write-generated]`: builds the release libraries, writes
-//! target/fmu/BallScrewEHSA.fmu and target/fmu/QuarterCarRoad.fmu, and with `--write-generated` rewrites the
-//! committed modelDescription.xml and C header from the code.
+//! `cargo fmu [--write-generated]`: builds every FMU crate of the workspace
+//! in release and writes target/fmu/<modelIdentifier>.fmu for each; with
+//! `--write-generated` it also rewrites the committed files generated from
+//! the code (each crate's modelDescription.xml, the C header, the README's
+//! variable table).
 
-use ballscrew_ehsa::ExportedModel;
-use fmu_packager::{COMMITTED_HEADER, COMMITTED_XML, fmus, header, model_description, package, platform, root};
-use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use fmu_framework::docs::readme_with;
+use fmu_framework::ffi::describe_library;
+use fmu_packager::{COMMITTED_HEADER, build, fmu_crates, header, model_identifier, package, root};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const USAGE: &str = "usage: cargo fmu [--write-generated]";
 
 fn main() -> ExitCode {
-    let root = root();
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("cargo fmu: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        println!("{USAGE}");
+        return Ok(());
+    }
     if let Some(unknown) = args.iter().find(|a| *a != "--write-generated") {
-        eprintln!("unknown argument {unknown}; usage: cargo fmu [--write-generated]");
-        return ExitCode::FAILURE;
+        return Err(format!("unknown argument {unknown}; {USAGE}"));
     }
-    if args.iter().any(|a| a == "--write-generated") {
-        for (path, text) in [(COMMITTED_XML, model_description()), (COMMITTED_HEADER, header(&root))] {
-            if let Err(e) = std::fs::write(root.join(path), text) {
-                eprintln!("cannot write {path}: {e}");
-                return ExitCode::FAILURE;
-            }
-            println!("wrote {path}");
-        }
-        let readme_path = root.join("README.md");
-        let updated = std::fs::read_to_string(&readme_path)
-            .ok()
-            .and_then(|r| ballscrew_ehsa::fmi::docs::readme_with_table::<ExportedModel>(&r));
-        match updated.map(|text| std::fs::write(&readme_path, text)) {
-            Some(Ok(())) => println!("wrote the variable table of README.md"),
-            _ => {
-                eprintln!("cannot update README.md (are its table markers there?)");
-                return ExitCode::FAILURE;
-            }
-        }
-    }
+    let write_generated = !args.is_empty();
+    let root = root();
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let (_, prefix, suffix) = platform();
-    for spec in fmus() {
-        let built = Command::new(&cargo)
-            .args(["build", "--quiet", "--release"])
-            .args(spec.cargo_args)
-            .current_dir(&root)
-            .status();
-        if !matches!(built, Ok(s) if s.success()) {
-            eprintln!("cargo build --release {} failed", spec.cargo_args.join(" "));
-            return ExitCode::FAILURE;
-        }
-        let artifact = Path::new(spec.artifact);
-        let file = format!(
-            "{prefix}{}.{suffix}",
-            artifact.file_name().and_then(|n| n.to_str()).unwrap_or_default()
-        );
-        let library = target
-            .join("release")
-            .join(artifact.parent().unwrap_or(Path::new("")))
-            .join(file);
-        let fmu = target.join("fmu").join(format!("{}.fmu", spec.identifier));
-        if let Err(e) = package(&spec, &library, &fmu) {
-            eprintln!("cannot package {}: {e}", library.display());
-            return ExitCode::FAILURE;
-        }
+    let crates = fmu_crates(&cargo, &root)?;
+    eprintln!(
+        "cargo fmu: building {} FMUs ({}) in release",
+        crates.len(),
+        crates.iter().map(|c| c.package.as_str()).collect::<Vec<_>>().join(", ")
+    );
+    let libraries = build(&cargo, &root, &crates)?;
+    for (spec, library) in crates.iter().zip(&libraries) {
+        let described = describe_library(library)?;
+        let identifier = model_identifier(&described.model_description)?;
+        let fmu = target.join("fmu").join(format!("{identifier}.fmu"));
+        package(identifier, &described, library, &fmu)
+            .map_err(|e| format!("cannot package {}: {e}", library.display()))?;
         println!("{}", fmu.display());
+        if write_generated {
+            let path = spec.manifest_dir.join(&spec.committed_description);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+            }
+            std::fs::write(&path, &described.model_description)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+            if spec.readme_table {
+                let readme_path = spec.manifest_dir.join("README.md");
+                let updated = std::fs::read_to_string(&readme_path)
+                    .ok()
+                    .and_then(|r| readme_with(&r, &described.readme_table))
+                    .ok_or_else(|| format!("cannot update {} (are its table markers there?)", readme_path.display()))?;
+                std::fs::write(&readme_path, updated).map_err(|e| e.to_string())?;
+                println!("wrote the variable table of {}", readme_path.display());
+            }
+        }
     }
-    ExitCode::SUCCESS
+    if write_generated {
+        std::fs::write(root.join(COMMITTED_HEADER), header(&root))
+            .map_err(|e| format!("cannot write {COMMITTED_HEADER}: {e}"))?;
+        println!("wrote {COMMITTED_HEADER}");
+    }
+    Ok(())
 }

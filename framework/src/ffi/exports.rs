@@ -111,6 +111,17 @@ macro_rules! export_fmi2 {
             /// modelDescription/modelDescription.xml lives.
             pub const MANIFEST_DIR: &str = env!("CARGO_MANIFEST_DIR");
 
+            /// Not part of FMI: the generated files of this FMU, read from the
+            /// built binary by `cargo fmu` (see [`describe`]).
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmu_framework_describe(
+                what: c_int,
+                buffer: *mut c_char,
+                size: size_t,
+            ) -> size_t {
+                unsafe { describe::<M>(what, buffer, size) }
+            }
+
             /// These functions, as an importer's function table.
             pub const API: Api = Api {
                 fmi2GetTypesPlatform,

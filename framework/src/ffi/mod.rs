@@ -19,7 +19,7 @@ pub use exports::*;
 pub mod prelude {
     pub use super::*;
     pub use crate::instance::Call;
-    pub use libc::{c_char, size_t};
+    pub use libc::{c_char, c_int, size_t};
     pub use std::ptr;
 }
 
@@ -653,4 +653,86 @@ pub unsafe fn get_status<M: Model, T>(
 
 pub fn bool_to_c(b: bool) -> fmi2Boolean {
     if b { fmi2True } else { fmi2False }
+}
+
+/// What [`describe`] writes.
+pub const DESCRIBE_MODEL_DESCRIPTION: c_int = 0;
+pub const DESCRIBE_DOCUMENTATION: c_int = 1;
+pub const DESCRIBE_README_TABLE: c_int = 2;
+
+/// The text `what` of model `M` into `buffer[..size]`, NUL-terminated if it
+/// fits; returns its length without the NUL, or `size_t::MAX` if `what` is
+/// unknown or the model's table cannot be exported.
+pub unsafe fn describe<M: Model>(what: c_int, buffer: *mut c_char, size: size_t) -> size_t {
+    let text = catching(|| match what {
+        DESCRIBE_MODEL_DESCRIPTION => xml::model_description::<M>().ok(),
+        DESCRIBE_DOCUMENTATION => super::docs::html::<M>().ok(),
+        DESCRIBE_README_TABLE => Some(super::docs::markdown::<M>()),
+        _ => None,
+    });
+    let Ok(Some(text)) = text else {
+        return size_t::MAX;
+    };
+    if text.len() < size
+        && let Ok(out) = unsafe { slice_mut(buffer.cast::<u8>(), size, "buffer") }
+    {
+        out[..text.len()].copy_from_slice(text.as_bytes());
+        out[text.len()] = 0;
+    }
+    text.len()
+}
+
+/// The generated files of a built FMU binary, read through its
+/// `fmu_framework_describe` (for the packager: it loads each model's
+/// library rather than linking it, since two models' `fmi2*` symbols cannot
+/// share one program).
+#[derive(Debug)]
+pub struct Described {
+    pub model_description: String,
+    pub documentation: String,
+    pub readme_table: String,
+}
+
+#[cfg(unix)]
+pub fn describe_library(path: &std::path::Path) -> Result<Described, String> {
+    use std::os::unix::ffi::OsStrExt;
+    type Describe = unsafe extern "C" fn(c_int, *mut c_char, size_t) -> size_t;
+    let c_path = CString::new(path.as_os_str().as_bytes()).map_err(|e| e.to_string())?;
+    // SAFETY: dlopen of a path; the library is one this workspace built.
+    let handle = unsafe { libc::dlopen(c_path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    if handle.is_null() {
+        // SAFETY: dlerror returns NULL or a C string valid until the next dl call.
+        let why = unsafe { string(libc::dlerror()) }.unwrap_or_default();
+        return Err(format!("cannot load {}: {why}", path.display()));
+    }
+    // SAFETY: a live handle; the name is a C string.
+    let symbol = unsafe { libc::dlsym(handle, c"fmu_framework_describe".as_ptr()) };
+    let result = if symbol.is_null() {
+        Err(format!("{} has no fmu_framework_describe: not an FMU of this framework", path.display()))
+    } else {
+        // SAFETY: the symbol is the function the export macro defines, of this type.
+        let describe = unsafe { std::mem::transmute::<*mut c_void, Describe>(symbol) };
+        let read = |what: c_int| -> Result<String, String> {
+            // SAFETY: a NULL buffer of size 0 asks for the length only.
+            let len = unsafe { describe(what, ptr::null_mut(), 0) };
+            if len == size_t::MAX {
+                return Err(format!("{} cannot describe its model ({what})", path.display()));
+            }
+            let mut bytes = vec![0u8; len + 1];
+            // SAFETY: bytes has len + 1 writable bytes.
+            unsafe { describe(what, bytes.as_mut_ptr().cast(), bytes.len()) };
+            bytes.truncate(len);
+            String::from_utf8(bytes).map_err(|e| e.to_string())
+        };
+        (|| {
+            Ok(Described {
+                model_description: read(DESCRIBE_MODEL_DESCRIPTION)?,
+                documentation: read(DESCRIBE_DOCUMENTATION)?,
+                readme_table: read(DESCRIBE_README_TABLE)?,
+            })
+        })()
+    };
+    // SAFETY: the handle from dlopen above, no longer used.
+    unsafe { libc::dlclose(handle) };
+    result
 }

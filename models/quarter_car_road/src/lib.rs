@@ -13,7 +13,6 @@ use fmu_framework::{
     DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, IntegerField, Model, ModelInfo,
     OutputDerivatives, Row, Step, Variable,
 };
-use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
 
@@ -476,11 +475,12 @@ impl Model for QuarterCarRoad {
             f1: self.f_rate,
             t0: time,
         };
-        let mut x = DVector::from_vec(vec![self.y, self.v]);
+        // A state on the stack: HarmonicSystem::step_slice allocates nothing.
+        let mut x = [self.y, self.v];
         self.system
             .get_mut()
             .expect("built above")
-            .step(&mut x, time, step, force);
+            .step_slice(&mut x, time, step, force);
         self.y = x[0];
         self.v = x[1];
         self.f_strut += self.f_rate * step;

@@ -1,6 +1,6 @@
 //! The physics core against closed forms and the paper's figures.
 
-use ballscrew_ehsa::physics::{Harvester, Inputs, K_HARD, K_SOFT, Params, Quantity, SineResponse, optimal_load};
+use ehsa_physics::{Harvester, Inputs, K_HARD, K_SOFT, Params, Quantity, SineResponse, optimal_load};
 
 /// 5-point Gauss-Legendre nodes and weights on [-1, 1].
 const GAUSS: [(f64, f64); 5] = [

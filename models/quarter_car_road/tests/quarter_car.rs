@@ -1,9 +1,10 @@
 //! QuarterCarRoad through the framework's safe instance API (its C exports
 //! live in their own cdylib): exactness against closed forms, derivatives.
 
-use ballscrew_ehsa::fmi::Model;
-use ballscrew_ehsa::fmi::instance::{Call, Instance};
-use ballscrew_ehsa::quarter_car::{QuarterCarRoad, ROAD_FLAT};
+use fmu_framework::Model;
+use fmu_framework::instance::{Call, Instance};
+use quarter_car_road::{QuarterCarRoad, ROAD_FLAT, ROAD_SINE};
+use std::f64::consts::PI;
 
 fn vr(name: &str) -> u32 {
     QuarterCarRoad::variables()
@@ -13,11 +14,19 @@ fn vr(name: &str) -> u32 {
 }
 
 fn ready(road: i32, force: f64) -> Instance<QuarterCarRoad> {
-    let mut fmu = Instance::<QuarterCarRoad>::new("wheel", Box::new(|_, _, m| panic!("{m}")), false);
+    ready_with(road, &[("F_strut", force)])
+}
+
+/// Initialized on `road` with Real parameters or inputs `reals`.
+fn ready_with(road: i32, reals: &[(&str, f64)]) -> Instance<QuarterCarRoad> {
+    let guid = fmu_framework::xml::guid::<QuarterCarRoad>().unwrap();
+    let mut fmu = Instance::<QuarterCarRoad>::new("wheel", guid, Box::new(|_, _, m| panic!("{m}")), false);
     fmu.set_integer(&[vr("road")], &[road]).unwrap();
+    for (name, value) in reals {
+        fmu.set_real(&[vr(name)], &[*value]).unwrap();
+    }
     fmu.run(Call::EnterInitializationMode, |f| f.enter_initialization_mode())
         .unwrap();
-    fmu.set_real(&[vr("F_strut")], &[force]).unwrap();
     fmu.run(Call::ExitInitializationMode, |f| f.exit_initialization_mode())
         .unwrap();
     fmu
@@ -84,4 +93,36 @@ fn derivatives() {
         fmu.get_real_output_derivatives(&[vr(of)], &[1], &mut d).unwrap();
         assert_eq!(d[0], get(&mut fmu, equals), "d {of}/dt");
     }
+}
+
+#[test]
+fn quarter_car_road_at_an_undamped_resonance_is_exact() {
+    // m_u = 1, k_t = 4 pi^2, c_t = 0 on a sine road of wavelength 1 m at
+    // 1 m/s: the road's omega = 2 pi is the wheel's. From rest, with r = a
+    // cos(w t + phi), phi = -pi/2: y = (a w/2) t sin(w t + phi) - (a/2)
+    // sin(phi) sin(w t), growing without bound.
+    let a = 0.01;
+    let mut fmu = ready_with(
+        ROAD_SINE,
+        &[
+            ("m_u", 1.0),
+            ("k_t", 4.0 * PI * PI),
+            ("c_t", 0.0),
+            ("speed", 1.0),
+            ("sine_wavelength", 1.0),
+            ("sine_amplitude", a),
+        ],
+    );
+    let (w, phi) = (2.0 * PI, -0.5 * PI);
+    let mut worst: f64 = 0.0;
+    for i in 0..10_000 {
+        fmu.do_step(i as f64 * 1e-3, 1e-3).unwrap();
+        let t = (i + 1) as f64 * 1e-3;
+        let y = 0.5 * a * w * t * (w * t + phi).sin() - 0.5 * a * phi.sin() * (w * t).sin();
+        let mut got = [0.0];
+        fmu.get_real(&[vr("y_hub")], &mut got).unwrap();
+        worst = worst.max((got[0] - y).abs());
+    }
+    // The amplitude at 10 s is a w 10 / 2 = 0.1 pi.
+    assert!(worst < 1e-9 * 0.5 * a * w * 10.0, "{worst:e}");
 }
