@@ -1,9 +1,42 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{30925163-0002-d414-f2db-52fa92559005}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="ballscrew_ehsa 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{02c78a7e-90d1-7964-a837-30e3bbd12683}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="BallScrewEHSA" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="V.s/rad">
+      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -14,47 +47,14 @@
     <Unit name="m">
       <BaseUnit m="1"/>
     </Unit>
-    <Unit name="Hz">
-      <BaseUnit s="-1"/>
-    </Unit>
-    <Unit name="rad/s">
-      <BaseUnit s="-1" rad="1"/>
-    </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
     </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
-    </Unit>
-    <Unit name="N/m">
-      <BaseUnit kg="1" s="-2"/>
-    </Unit>
-    <Unit name="N.s/m">
-      <BaseUnit kg="1" s="-1"/>
-    </Unit>
-    <Unit name="N.m/A">
-      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
-    </Unit>
-    <Unit name="V.s/rad">
-      <BaseUnit kg="1" m="2" s="-2" A="-1" rad="-1"/>
-    </Unit>
-    <Unit name="V">
-      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
-    </Unit>
-    <Unit name="A">
-      <BaseUnit A="1"/>
-    </Unit>
-    <Unit name="Ohm">
-      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
-    </Unit>
-    <Unit name="W">
-      <BaseUnit kg="1" m="2" s="-3"/>
-    </Unit>
-    <Unit name="J">
-      <BaseUnit kg="1" m="2" s="-2"/>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>

@@ -1,19 +1,16 @@
-//! Every exported fmi2* function in every state this FMU can reach, against
+//! Every exported fmi2* function in every state the suite reaches, against
 //! the FMI 2.0 Co-Simulation state table. Allowed calls (with arguments that
 //! meet the table's conditions) work; forbidden ones return fmi2Error with an
 //! "Illegal call sequence" log message, move the instance to the Error state
 //! and change none of its values.
 //!
-//! The table is data, copied from the standard, not from our code (the test
-//! never asks `Call::allowed_in`).
-#![allow(unsafe_code)]
+//! The table is data, copied from the standard, not from the framework's
+//! code (the tests never ask `Call::allowed_in`).
 
-mod common;
-
-use ballscrew_ehsa::fmi::State;
-use ballscrew_ehsa::fmi::ffi::exports::*;
-use ballscrew_ehsa::fmi::ffi::{fmi2FMUstate, fmi2Status, fmi2String};
-use common::*;
+use crate::importer::{ERROR, OK, fmi_state_offset, null};
+use crate::{Fmu, Reached, Roles, Target};
+use fmu_framework::ffi::{Api, fmi2FMUstate, fmi2Status, fmi2String};
+use fmu_framework::{Causality, Model, State, Type, Variability, capabilities};
 use std::collections::BTreeSet;
 use std::ptr;
 
@@ -73,10 +70,12 @@ const TABLE: &[(&str, &str)] = &[
     ("fmi2GetStringStatus", ". . . x x x . x . ."),
 ];
 
-/// The table's column of each state this FMU reaches. stepInProgress (4) and
-/// stepCanceled (6) need an fmi2DoStep that returned fmi2Pending, stepFailed
-/// (5) one that returned fmi2Discard, fatal (9) an fmi2Fatal: this FMU never
-/// returns any of them (see `no_call_returns_discard_pending_or_fatal`).
+/// The table's column of each state the suite reaches. stepInProgress (4)
+/// and stepCanceled (6) need an fmi2DoStep that returned fmi2Pending,
+/// stepFailed (5) one that returned fmi2Discard, fatal (9) an fmi2Fatal: the
+/// framework never returns the first and the last, and fmi2Discard only when
+/// a model's step says so, which none of the suite's steps make a model do
+/// (see `no_call_returns_pending_or_fatal`).
 fn column(state: Reached) -> usize {
     match state {
         Reached::Instantiated => 1,
@@ -97,21 +96,31 @@ fn allowed(function: &str, state: Reached) -> bool {
     cells[column(state)] != "."
 }
 
-/// What an allowed call answers. The standard allows fmi2GetIntegerStatus
-/// and fmi2GetStringStatus in these states, but FMI 2.0 defines no Integer
+/// What an allowed call answers when it is refused for a reason other than
+/// the state. The standard allows fmi2GetIntegerStatus and
+/// fmi2GetStringStatus in these states, but FMI 2.0 defines no Integer
 /// status at all and the String one (fmi2PendingStatus) only for a pending
-/// step: refused for that reason, not for the state.
-fn refused_even_when_allowed(function: &str) -> Option<&'static str> {
+/// step. The three derivative calls are refused, with the capability named,
+/// by a model whose modelDescription does not claim it.
+fn refused_even_when_allowed<T: Target>(function: &str) -> Option<&'static str> {
+    let has = capabilities::<T::M>();
     match function {
         "fmi2GetIntegerStatus" => Some("is not a status of type fmi2Integer"),
         "fmi2GetStringStatus" => Some("no asynchronous step is pending"),
+        "fmi2GetDirectionalDerivative" if !has.provides_directional_derivative => {
+            Some("providesDirectionalDerivative = false")
+        }
+        "fmi2SetRealInputDerivatives" if !has.can_interpolate_inputs => Some("canInterpolateInputs = false"),
+        "fmi2GetRealOutputDerivatives" if has.max_output_derivative_order == 0 => Some("maxOutputDerivativeOrder = 0"),
         _ => None,
     }
 }
 
 /// Calls `function` on `fmu` with arguments that meet the table's condition
 /// for the state (numbered cells), so that only the state can refuse it.
-fn call(function: &str, fmu: &Fmu, state: Reached) -> fmi2Status {
+fn call<T: Target>(function: &str, fmu: &Fmu<T>, state: Reached) -> fmi2Status {
+    let roles = Roles::of::<T>();
+    let api = fmu.api();
     let c = fmu.c;
     // The FMU's time, as `Fmu::driven_to` stepped (10 steps of 1 ms once
     // initialized); asking the FMU would be a call of its own.
@@ -119,88 +128,99 @@ fn call(function: &str, fmu: &Fmu, state: Reached) -> fmi2Status {
         Reached::Instantiated | Reached::InitializationMode => 0.0,
         _ => 10.0 * 1e-3,
     };
+    // An output and an input it depends on (any output and input where the
+    // model lists no dependency: the derivative is then 0).
+    let (unknown, known) = roles.dependency.unwrap_or((roles.output, roles.input));
+    let interpolated = roles.continuous_input.unwrap_or(roles.input);
     unsafe {
         match function {
             "fmi2SetDebugLogging" => {
                 let calls = c"logCalls";
-                fmi2SetDebugLogging(c, 0, 1, [calls.as_ptr()].as_ptr())
+                (api.fmi2SetDebugLogging)(c, 0, 1, [calls.as_ptr()].as_ptr())
             }
-            "fmi2SetupExperiment" => fmi2SetupExperiment(c, 1, 1e-6, 0.0, 1, 30.0),
-            "fmi2EnterInitializationMode" => fmi2EnterInitializationMode(c),
-            "fmi2ExitInitializationMode" => fmi2ExitInitializationMode(c),
-            "fmi2Terminate" => fmi2Terminate(c),
-            "fmi2Reset" => fmi2Reset(c),
+            "fmi2SetupExperiment" => (api.fmi2SetupExperiment)(c, 1, 1e-6, 0.0, 1, 30.0),
+            "fmi2EnterInitializationMode" => (api.fmi2EnterInitializationMode)(c),
+            "fmi2ExitInitializationMode" => (api.fmi2ExitInitializationMode)(c),
+            "fmi2Terminate" => (api.fmi2Terminate)(c),
+            "fmi2Reset" => (api.fmi2Reset)(c),
             // 2: an output.
             "fmi2GetReal" => {
                 let mut x = 0.0;
-                fmi2GetReal(c, &vr("z"), 1, &mut x)
+                (api.fmi2GetReal)(c, &roles.output, 1, &mut x)
             }
-            // No Integer, Boolean or String variables: empty arrays.
-            "fmi2GetInteger" => fmi2GetInteger(c, null(), 0, ptr::null_mut()),
-            "fmi2GetBoolean" => fmi2GetBoolean(c, null(), 0, ptr::null_mut()),
-            "fmi2GetString" => fmi2GetString(c, null(), 0, ptr::null_mut()),
+            // Empty arrays: meet every condition whatever variables of the
+            // type the model has (none of Boolean or String).
+            "fmi2GetInteger" => (api.fmi2GetInteger)(c, null(), 0, ptr::null_mut()),
+            "fmi2GetBoolean" => (api.fmi2GetBoolean)(c, null(), 0, ptr::null_mut()),
+            "fmi2GetString" => (api.fmi2GetString)(c, null(), 0, ptr::null_mut()),
             // 1 and 3: a parameter before initialization; 6: an input after.
             "fmi2SetReal" => match state {
-                Reached::Instantiated | Reached::InitializationMode => fmi2SetReal(c, &vr("m"), 1, &30.0),
-                _ => fmi2SetReal(c, &vr("R_load"), 1, &200.0),
+                Reached::Instantiated | Reached::InitializationMode => {
+                    let value = roles.other_value(roles.parameter);
+                    (api.fmi2SetReal)(c, &roles.parameter, 1, &value)
+                }
+                _ => {
+                    let value = roles.other_value(roles.input);
+                    (api.fmi2SetReal)(c, &roles.input, 1, &value)
+                }
             },
-            "fmi2SetInteger" => fmi2SetInteger(c, null(), 0, null()),
-            "fmi2SetBoolean" => fmi2SetBoolean(c, null(), 0, null()),
-            "fmi2SetString" => fmi2SetString(c, null(), 0, null()),
+            "fmi2SetInteger" => (api.fmi2SetInteger)(c, null(), 0, null()),
+            "fmi2SetBoolean" => (api.fmi2SetBoolean)(c, null(), 0, null()),
+            "fmi2SetString" => (api.fmi2SetString)(c, null(), 0, null()),
             "fmi2GetFMUstate" => {
                 let mut s: fmi2FMUstate = ptr::null_mut();
-                fmi2GetFMUstate(c, &mut s)
+                (api.fmi2GetFMUstate)(c, &mut s)
             }
-            "fmi2SetFMUstate" => fmi2SetFMUstate(c, own_state(fmu)),
+            "fmi2SetFMUstate" => (api.fmi2SetFMUstate)(c, own_state(fmu)),
             "fmi2FreeFMUstate" => {
                 let mut s = own_state(fmu);
-                fmi2FreeFMUstate(c, &mut s)
+                (api.fmi2FreeFMUstate)(c, &mut s)
             }
             "fmi2SerializedFMUstateSize" => {
                 let mut size = 0;
-                fmi2SerializedFMUstateSize(c, own_state(fmu), &mut size)
+                (api.fmi2SerializedFMUstateSize)(c, own_state(fmu), &mut size)
             }
             "fmi2SerializeFMUstate" => {
                 let s = own_state(fmu);
                 let bytes = fmu.serialize(s);
                 let mut out = vec![0u8; bytes.len()];
-                fmi2SerializeFMUstate(c, s, out.as_mut_ptr().cast(), out.len())
+                (api.fmi2SerializeFMUstate)(c, s, out.as_mut_ptr().cast(), out.len())
             }
             "fmi2DeSerializeFMUstate" => {
                 let bytes = fmu.serialize(own_state(fmu));
                 let mut s: fmi2FMUstate = ptr::null_mut();
-                fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut s)
+                (api.fmi2DeSerializeFMUstate)(c, bytes.as_ptr().cast(), bytes.len(), &mut s)
             }
             "fmi2GetDirectionalDerivative" => {
                 let mut d = 0.0;
-                fmi2GetDirectionalDerivative(c, &vr("a"), 1, &vr("a_base"), 1, &1.0, &mut d)
+                (api.fmi2GetDirectionalDerivative)(c, &unknown, 1, &known, 1, &1.0, &mut d)
             }
-            "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivatives(c, &vr("a_base"), 1, &1, &0.5),
+            "fmi2SetRealInputDerivatives" => (api.fmi2SetRealInputDerivatives)(c, &interpolated, 1, &1, &0.5),
             "fmi2GetRealOutputDerivatives" => {
                 let mut d = 0.0;
-                fmi2GetRealOutputDerivatives(c, &vr("z"), 1, &1, &mut d)
+                (api.fmi2GetRealOutputDerivatives)(c, &roles.output, 1, &1, &mut d)
             }
-            "fmi2DoStep" => fmi2DoStep(c, t, 1e-3, 0),
-            "fmi2CancelStep" => fmi2CancelStep(c),
+            "fmi2DoStep" => (api.fmi2DoStep)(c, t, 1e-3, 0),
+            "fmi2CancelStep" => (api.fmi2CancelStep)(c),
             "fmi2GetStatus" => {
                 let mut s = -1;
-                fmi2GetStatus(c, 0, &mut s) // fmi2DoStepStatus
+                (api.fmi2GetStatus)(c, 0, &mut s) // fmi2DoStepStatus
             }
             "fmi2GetRealStatus" => {
                 let mut x = f64::NAN;
-                fmi2GetRealStatus(c, 2, &mut x) // fmi2LastSuccessfulTime
+                (api.fmi2GetRealStatus)(c, 2, &mut x) // fmi2LastSuccessfulTime
             }
             "fmi2GetIntegerStatus" => {
                 let mut i = -1;
-                fmi2GetIntegerStatus(c, 0, &mut i)
+                (api.fmi2GetIntegerStatus)(c, 0, &mut i)
             }
             "fmi2GetBooleanStatus" => {
                 let mut b = -1;
-                fmi2GetBooleanStatus(c, 3, &mut b) // fmi2Terminated
+                (api.fmi2GetBooleanStatus)(c, 3, &mut b) // fmi2Terminated
             }
             "fmi2GetStringStatus" => {
                 let mut s: fmi2String = ptr::null();
-                fmi2GetStringStatus(c, 1, &mut s) // fmi2PendingStatus
+                (api.fmi2GetStringStatus)(c, 1, &mut s) // fmi2PendingStatus
             }
             other => panic!("no call for {other}"),
         }
@@ -208,33 +228,91 @@ fn call(function: &str, fmu: &Fmu, state: Reached) -> fmi2Status {
 }
 
 /// An FMU state of this instance, taken now (fmi2GetFMUstate is allowed in
-/// every state this FMU reaches); fmi2FreeInstance frees it.
-fn own_state(fmu: &Fmu) -> fmi2FMUstate {
+/// every state the suite reaches); fmi2FreeInstance frees it.
+fn own_state<T: Target>(fmu: &Fmu<T>) -> fmi2FMUstate {
     fmu.state()
 }
 
-/// The functions that take an instance, from the exported symbols: the test
-/// covers each exactly once.
+/// The fields of [`Api`], by an exhaustive pattern: a function added to the
+/// table of exported functions without being added here fails to compile.
+fn api_fields<T: Target>() -> Vec<&'static str> {
+    macro_rules! fields {
+        ($($field:ident),* $(,)?) => {{
+            let Api { $($field: _),* } = T::API;
+            vec![$(stringify!($field)),*]
+        }};
+    }
+    fields!(
+        fmi2GetTypesPlatform,
+        fmi2GetVersion,
+        fmi2SetDebugLogging,
+        fmi2Instantiate,
+        fmi2FreeInstance,
+        fmi2SetupExperiment,
+        fmi2EnterInitializationMode,
+        fmi2ExitInitializationMode,
+        fmi2Terminate,
+        fmi2Reset,
+        fmi2GetReal,
+        fmi2GetInteger,
+        fmi2GetBoolean,
+        fmi2GetString,
+        fmi2SetReal,
+        fmi2SetInteger,
+        fmi2SetBoolean,
+        fmi2SetString,
+        fmi2GetFMUstate,
+        fmi2SetFMUstate,
+        fmi2FreeFMUstate,
+        fmi2SerializedFMUstateSize,
+        fmi2SerializeFMUstate,
+        fmi2DeSerializeFMUstate,
+        fmi2GetDirectionalDerivative,
+        fmi2SetRealInputDerivatives,
+        fmi2GetRealOutputDerivatives,
+        fmi2DoStep,
+        fmi2CancelStep,
+        fmi2GetStatus,
+        fmi2GetRealStatus,
+        fmi2GetIntegerStatus,
+        fmi2GetBooleanStatus,
+        fmi2GetStringStatus,
+    )
+}
+
+/// The `#[no_mangle]` functions `export_fmi2!` defines, from its source: a
+/// symbol exported without an `Api` field (or the other way round) shows.
 fn exported_functions() -> BTreeSet<String> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/src/fmi/ffi/exports.rs");
-    let source = std::fs::read_to_string(path).expect("exports.rs");
-    source
-        .split("extern \"C\" fn ")
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../framework/src/ffi/exports.rs");
+    let source = std::fs::read_to_string(path).expect("framework/src/ffi/exports.rs");
+    let (_, body) = source
+        .split_once("macro_rules! export_fmi2")
+        .expect("exports.rs defines export_fmi2!");
+    // The FMI functions only: the macro may export others of its own (not
+    // named fmi2*, which the standard reserves).
+    body.split("pub unsafe extern \"C\" fn fmi2")
         .skip(1)
-        .map(|rest| rest.split('(').next().unwrap().trim().to_owned())
+        .map(|rest| format!("fmi2{}", rest.split('(').next().unwrap().trim()))
         .collect()
 }
 
-#[test]
-fn the_table_lists_every_exported_function() {
-    let exported = exported_functions();
+pub fn the_table_lists_every_exported_function<T: Target>() {
     let listed: BTreeSet<String> = TABLE.iter().map(|(name, _)| name.to_string()).collect();
-    assert_eq!(exported, listed);
+    assert_eq!(listed.len(), TABLE.len(), "each function once");
+    let fields: Vec<&str> = api_fields::<T>();
+    let fields_set: BTreeSet<String> = fields.iter().map(|s| s.to_string()).collect();
+    assert_eq!(fields_set.len(), fields.len());
+    assert_eq!(fields_set, listed, "Api's fields and the state table");
+    let exported = exported_functions();
+    assert_eq!(exported, listed, "export_fmi2!'s symbols and the state table");
     assert_eq!(exported.len(), 34);
+    // And each of them is callable through the model's table (the two that
+    // take no instance here; the others in every_call_in_every_reachable_state).
+    assert!(!unsafe { (T::API.fmi2GetVersion)() }.is_null());
+    assert!(!unsafe { (T::API.fmi2GetTypesPlatform)() }.is_null());
 }
 
-#[test]
-fn every_call_in_every_reachable_state() {
+pub fn every_call_in_every_reachable_state<T: Target>() {
     let mut checked = 0;
     for &(function, _) in TABLE {
         if matches!(
@@ -244,7 +322,7 @@ fn every_call_in_every_reachable_state() {
             continue; // no instance: below
         }
         for state in Reached::ALL {
-            let fmu = Fmu::driven_to(state);
+            let fmu = Fmu::<T>::driven_to(state);
             let before = fmu.values();
             let status = call(function, &fmu, state);
             let log = fmu.log.messages();
@@ -258,7 +336,7 @@ fn every_call_in_every_reachable_state() {
                 .collect();
             let illegal = format!("{function}: Illegal call sequence");
             if allowed(function, state) {
-                match refused_even_when_allowed(function) {
+                match refused_even_when_allowed::<T>(function) {
                     None => {
                         assert_eq!(status, OK, "{function} in {state:?} is allowed: {log:?}");
                         assert!(errors.is_empty(), "{function} in {state:?}: {errors:?}");
@@ -267,7 +345,12 @@ fn every_call_in_every_reachable_state() {
                         assert_eq!(status, ERROR, "{function} in {state:?}");
                         assert!(
                             errors.iter().any(|m| m.contains(why)) && !errors.iter().any(|m| m.contains(&illegal)),
-                            "{function} in {state:?}: {errors:?}"
+                            "{function} in {state:?} must log \"{why}\": {errors:?}"
+                        );
+                        assert_eq!(
+                            fmu.values(),
+                            before,
+                            "{function} in {state:?} was refused but changed values"
                         );
                     }
                 }
@@ -288,7 +371,7 @@ fn every_call_in_every_reachable_state() {
                     "{function} in {state:?}: Error state"
                 );
                 // Getters answer in the Error state: every value as before.
-                let probe = Fmu::driven_to(state);
+                let probe = Fmu::<T>::driven_to(state);
                 if state != Reached::Instantiated {
                     assert_eq!(fmu.get_all(), probe.get_all(), "{function} in {state:?}");
                 }
@@ -299,27 +382,28 @@ fn every_call_in_every_reachable_state() {
     assert_eq!(checked, 30 * Reached::ALL.len());
 }
 
-#[test]
-fn calls_without_an_instance() {
+pub fn calls_without_an_instance<T: Target>() {
     // fmi2GetTypesPlatform and fmi2GetVersion: every state, and no instance.
+    let api = T::API;
     let text = |p| unsafe { std::ffi::CStr::from_ptr(p) }.to_str().unwrap().to_owned();
     for state in Reached::ALL {
-        let _fmu = Fmu::driven_to(state);
-        assert_eq!(text(fmi2GetTypesPlatform()), "default");
-        assert_eq!(text(fmi2GetVersion()), "2.0");
+        let _fmu = Fmu::<T>::driven_to(state);
+        assert_eq!(text(unsafe { (api.fmi2GetTypesPlatform)() }), "default");
+        assert_eq!(text(unsafe { (api.fmi2GetVersion)() }), "2.0");
     }
+    assert_eq!(text(unsafe { (api.fmi2GetTypesPlatform)() }), "default");
+    assert_eq!(text(unsafe { (api.fmi2GetVersion)() }), "2.0");
     // fmi2Instantiate from start/end (and while other instances live).
-    let others: Vec<Fmu> = Reached::ALL.iter().map(|&s| Fmu::driven_to(s)).collect();
-    let fresh = Fmu::instantiate("fresh");
-    assert_eq!(fresh.values(), Fmu::instantiate("another").values());
+    let others: Vec<Fmu<T>> = Reached::ALL.iter().map(|&s| Fmu::<T>::driven_to(s)).collect();
+    let fresh = Fmu::<T>::instantiate("fresh");
+    assert_eq!(fresh.values(), Fmu::<T>::instantiate("another").values());
     drop(others);
 }
 
-#[test]
-fn free_instance_in_every_reachable_state() {
+pub fn free_instance_in_every_reachable_state<T: Target>() {
     for state in Reached::ALL {
         assert!(allowed("fmi2FreeInstance", state));
-        let fmu = Fmu::driven_to(state);
+        let fmu = Fmu::<T>::driven_to(state);
         // With FMU states still held: fmi2FreeInstance frees them too (the
         // leak check in examples/leak_cycles.rs runs this under valgrind).
         let _held = [fmu.state(), fmu.state()];
@@ -327,107 +411,211 @@ fn free_instance_in_every_reachable_state() {
     }
 }
 
-#[test]
-fn an_error_leads_to_the_error_state_from_every_state() {
+pub fn an_error_leads_to_the_error_state_from_every_state<T: Target>() {
     // The standard: after fmi2Error only the error column's calls. A refused
     // argument (not a refused state) also lands there, from each state.
+    let unknown = T::M::variables().len() as u32;
     for state in Reached::ALL {
-        let fmu = Fmu::driven_to(state);
+        let fmu = Fmu::<T>::driven_to(state);
+        let api = fmu.api();
         let mut x = 0.0;
-        assert_eq!(unsafe { fmi2GetReal(fmu.c, &999, 1, &mut x) }, ERROR);
+        assert_eq!(unsafe { (api.fmi2GetReal)(fmu.c, &unknown, 1, &mut x) }, ERROR);
+        // Refused for the value reference where fmi2GetReal is allowed, for
+        // the state where not.
+        let why = if allowed("fmi2GetReal", state) {
+            format!("unknown value reference {unknown}")
+        } else {
+            "fmi2GetReal: Illegal call sequence".to_owned()
+        };
+        assert!(fmu.log.last().contains(&why), "{state:?}: {}", fmu.log.last());
         assert_eq!(fmu.fmi_state_byte(), State::Error as u8, "{state:?}");
         // Reset leads back to instantiated from there.
-        assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
+        assert_eq!(unsafe { (api.fmi2Reset)(fmu.c) }, OK);
         assert_eq!(fmu.fmi_state_byte(), State::Instantiated as u8);
     }
 }
 
-#[test]
-fn no_call_returns_discard_pending_or_fatal() {
-    // stepFailed, stepInProgress, stepCanceled and fatal need fmi2DoStep to
-    // return fmi2Discard, fmi2Pending or fmi2Fatal. It returns fmi2OK or
-    // fmi2Error, whatever the step, including steps the model cannot take.
-    for (t, h) in [
-        (0.0, 1e-3),
-        (0.0, 20.0),
-        (0.0, 0.0),
-        (1.0, 1e-3),
-        (0.0, f64::NAN),
-        (0.0, 1e300),
+pub fn no_call_returns_pending_or_fatal<T: Target>() {
+    // stepInProgress, stepCanceled and fatal need fmi2DoStep to return
+    // fmi2Pending or fmi2Fatal: it never does. The framework returns
+    // fmi2Discard only when a model's step says so, which no step of these
+    // models with valid arguments does: such steps return fmi2OK, the others
+    // fmi2Error, whatever the step.
+    let t = 10.0 * 1e-3; // after `driven_to`
+    let pending = 5;
+    let fatal = 4;
+    for (from, h, valid) in [
+        (t, 1e-3, Some(true)),
+        (t, 20.0, Some(true)),
+        (t, 0.0, Some(false)),
+        (t + 1.0, 1e-3, Some(false)),
+        (t, f64::NAN, Some(false)),
+        // Valid arguments, but a step far beyond any model's time scale: a
+        // model may be unable to take it (fmi2Error), never fmi2Discard.
+        (t, 1e300, None),
     ] {
-        let fmu = Fmu::driven_to(Reached::StepComplete);
-        let status = fmu.step(fmu.time() + t, h);
-        assert!(status == OK || status == ERROR, "{status}");
+        let fmu = Fmu::<T>::driven_to(Reached::StepComplete);
+        let status = fmu.step(from, h);
+        let log = fmu.log.messages();
+        assert!(status != pending && status != fatal, "step {h} from {from}: {status}");
+        match valid {
+            Some(true) => assert_eq!(status, OK, "step {h} from {from}: {log:?}"),
+            Some(false) => assert_eq!(status, ERROR, "step {h} from {from}: {log:?}"),
+            None => assert!(
+                status == OK || status == ERROR,
+                "step {h} from {from}: {status} {log:?}"
+            ),
+        }
     }
     // fmi2DoStepStatus after a step: fmi2OK, never fmi2Pending.
-    let fmu = Fmu::driven_to(Reached::StepComplete);
+    let fmu = Fmu::<T>::driven_to(Reached::StepComplete);
     let mut s = -1;
-    assert_eq!(unsafe { fmi2GetStatus(fmu.c, 0, &mut s) }, OK);
+    assert_eq!(unsafe { (fmu.api().fmi2GetStatus)(fmu.c, 0, &mut s) }, OK);
     assert_eq!(s, OK);
     // fmi2CancelStep is allowed only in stepInProgress: refused everywhere.
     for state in Reached::ALL {
-        let fmu = Fmu::driven_to(state);
-        assert_eq!(unsafe { fmi2CancelStep(fmu.c) }, ERROR);
+        let fmu = Fmu::<T>::driven_to(state);
+        let status = unsafe { (fmu.api().fmi2CancelStep)(fmu.c) };
+        assert_eq!(status, ERROR, "{state:?}");
+    }
+    // And no call of the state table, in any state, returns anything but
+    // fmi2OK or fmi2Error.
+    for &(function, _) in TABLE {
+        if matches!(
+            function,
+            "fmi2GetTypesPlatform" | "fmi2GetVersion" | "fmi2Instantiate" | "fmi2FreeInstance"
+        ) {
+            continue;
+        }
+        for state in Reached::ALL {
+            let fmu = Fmu::<T>::driven_to(state);
+            let status = call(function, &fmu, state);
+            assert!(status == OK || status == ERROR, "{function} in {state:?}: {status}");
+        }
     }
 }
 
-#[test]
-fn unreachable_states_cannot_be_smuggled_in_by_a_serialized_state() {
+pub fn unreachable_states_cannot_be_smuggled_in_by_a_serialized_state<T: Target>() {
     // A serialized FMU state carries its FMI state: one that claims a state
-    // this FMU never enters is corrupt and refused.
-    let fmu = Fmu::driven_to(Reached::StepComplete);
+    // this framework never enters is corrupt and refused. stepFailed is
+    // reached by a model whose step discards, so it is accepted.
+    let fmu = Fmu::<T>::driven_to(Reached::StepComplete);
     let s = fmu.state();
     let bytes = fmu.serialize(s);
-    let guid = fmi_state_offset(&bytes);
-    assert_eq!(bytes[guid], State::StepComplete as u8);
+    let at = fmi_state_offset::<T>(&bytes);
+    assert_eq!(bytes[at], State::StepComplete as u8);
     for (state, accepted) in [
         (State::Instantiated, true),
         (State::InitializationMode, true),
         (State::StepComplete, true),
         (State::StepInProgress, false),
-        (State::StepFailed, false),
+        (State::StepFailed, true),
         (State::StepCanceled, false),
         (State::Terminated, true),
         (State::Error, true),
         (State::Fatal, false),
     ] {
         let mut edited = bytes.clone();
-        edited[guid] = state as u8;
-        let probe = Fmu::driven_to(Reached::StepComplete);
+        edited[at] = state as u8;
+        let probe = Fmu::<T>::driven_to(Reached::StepComplete);
+        let before = probe.values();
         let result = probe.deserialize(&edited);
         assert_eq!(result.is_ok(), accepted, "{state:?}: {:?}", probe.log.messages());
-        if let Ok(restored) = result {
-            assert_eq!(unsafe { fmi2SetFMUstate(probe.c, restored) }, OK);
-            assert_eq!(probe.fmi_state_byte(), state as u8);
-        } else {
-            assert!(probe.log.last().contains("is in state"), "{}", probe.log.last());
+        match result {
+            Ok(restored) => {
+                assert_eq!(unsafe { (probe.api().fmi2SetFMUstate)(probe.c, restored) }, OK);
+                assert_eq!(probe.fmi_state_byte(), state as u8);
+                assert_eq!(probe.values(), fmu.values(), "{state:?}: the state's values");
+            }
+            Err(status) => {
+                assert_eq!(status, ERROR);
+                assert!(probe.log.last().contains("is in state"), "{}", probe.log.last());
+                assert_eq!(probe.values(), before, "{state:?} was refused but changed values");
+            }
         }
     }
+    // A restored stepFailed behaves as the table says: no step, but
+    // fmi2Terminate, getters and fmi2Reset.
+    let mut edited = bytes.clone();
+    edited[at] = State::StepFailed as u8;
+    let probe = Fmu::<T>::driven_to(Reached::StepComplete);
+    let restored = probe.deserialize(&edited).expect("stepFailed is accepted");
+    let api = probe.api();
+    assert_eq!(unsafe { (api.fmi2SetFMUstate)(probe.c, restored) }, OK);
+    let roles = Roles::of::<T>();
+    let mut x = 0.0;
+    assert_eq!(unsafe { (api.fmi2GetReal)(probe.c, &roles.output, 1, &mut x) }, OK);
+    assert_eq!(
+        unsafe { (api.fmi2Terminate)(probe.c) },
+        OK,
+        "{:?}",
+        probe.log.messages()
+    );
+    assert_eq!(probe.fmi_state_byte(), State::Terminated as u8);
+    assert_eq!(unsafe { (api.fmi2SetFMUstate)(probe.c, restored) }, OK);
+    assert_eq!(probe.step(10.0 * 1e-3, 1e-3), ERROR, "no fmi2DoStep in stepFailed");
+    assert!(
+        probe.log.last().contains("Illegal call sequence"),
+        "{}",
+        probe.log.last()
+    );
 }
 
-#[test]
-fn setters_outside_the_conditions_are_refused_and_change_nothing() {
+pub fn setters_outside_the_conditions_are_refused_and_change_nothing<T: Target>() {
     // The numbered cells' conditions: what does not meet them is refused
     // with the variable named, and nothing changes.
     // (Inputs are accepted in instantiated too, where condition 1 strictly
     // does not cover them: harmless leniency, and what masters such as fmpy
     // do with start values.)
-    let cases: [(Reached, &str, f64, &str); 5] = [
-        (Reached::Instantiated, "z", 1.0, "cannot be set"),
-        (Reached::Instantiated, "m_eq", 1.0, "calculatedParameter"),
-        (Reached::InitializationMode, "F_base", 1.0, "cannot be set"),
-        (Reached::StepComplete, "m", 30.0, "before fmi2ExitInitializationMode"),
-        (Reached::StepComplete, "z", 1.0, "cannot be set"),
+    let roles = Roles::of::<T>();
+    let table = T::M::variables();
+    let calculated = table
+        .iter()
+        .position(|v| v.causality == Causality::CalculatedParameter && v.ty() == Type::Real)
+        .map(|i| i as u32);
+    let last_output = *roles.outputs.last().expect("an output");
+    let mut cases: Vec<(Reached, u32, f64, &str)> = vec![
+        (Reached::Instantiated, roles.output, 1.0, "cannot be set"),
+        (Reached::InitializationMode, last_output, 1.0, "cannot be set"),
+        (
+            Reached::StepComplete,
+            roles.parameter,
+            roles.other_value(roles.parameter),
+            "before fmi2ExitInitializationMode",
+        ),
+        (Reached::StepComplete, roles.output, 1.0, "cannot be set"),
     ];
-    for (state, name, value, why) in cases {
-        let fmu = Fmu::driven_to(state);
+    // Only where the model has one (a table without calculated parameters
+    // has nothing to refuse here).
+    if let Some(vr) = calculated {
+        cases.push((Reached::Instantiated, vr, 1.0, "calculatedParameter"));
+    }
+    for (state, vr, value, why) in cases {
+        let name = table[vr as usize].name;
+        let fmu = Fmu::<T>::driven_to(state);
         let before = fmu.values();
-        assert_eq!(fmu.set(name, value), ERROR, "{name} in {state:?}");
+        assert_eq!(fmu.set_vr(vr, value), ERROR, "{name} in {state:?}");
         assert!(
             fmu.log.last().contains(name) && fmu.log.last().contains(why),
             "{name} in {state:?}: {}",
             fmu.log.last()
         );
-        assert_eq!(fmu.values(), before);
+        assert_eq!(fmu.values(), before, "{name} in {state:?}");
+    }
+    // A fixed Integer parameter likewise, through fmi2SetInteger.
+    if let Some(vr) = roles.integer_parameter {
+        let var = &table[vr as usize];
+        assert_eq!(var.variability, Variability::Fixed, "{}", var.name);
+        let fmu = Fmu::<T>::driven_to(Reached::StepComplete);
+        let before = fmu.values();
+        let value = roles.other_value(vr) as i32;
+        assert_eq!(unsafe { (fmu.api().fmi2SetInteger)(fmu.c, &vr, 1, &value) }, ERROR);
+        let last = fmu.log.last();
+        assert!(
+            last.contains(var.name) && last.contains("before fmi2ExitInitializationMode"),
+            "{}: {last}",
+            var.name
+        );
+        assert_eq!(fmu.values(), before, "{}", var.name);
     }
 }

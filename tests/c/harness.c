@@ -1,22 +1,96 @@
 /* C importer of the BallScrewEHSA FMU, built and run by
  * build/packager/tests/c_harness.rs.
  *
- * It includes the standard's fmi2Functions.h and our generated
- * BallScrewEHSA.h together, so that a declaration of ours that differs from
- * the standard's is a compile error, and calls the library directly (linked,
- * not loaded).
+ * It includes the standard's fmi2Functions.h and the framework's generated
+ * fmu_framework.h (the Rust function types of every export, which the export
+ * macro checks each symbol against) together, and initialises a pointer of
+ * each of our types with the standard's declaration of the function: with
+ * -Werror a type of ours that differs from the standard's is a compile
+ * error. It calls the library directly (linked, not loaded).
  *
  * usage: harness GUID VR_P_AVG VR_M
  * Prints "P_avg <value>" for the headline case (0..20 s at 1 ms), and
  * "FAIL: ..." for every failed check; exits nonzero if any check failed. */
 
 #include "fmi2Functions.h"
-#include "BallScrewEHSA.h"
+#include "fmu_framework.h"
 
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* Each exported function's Rust type is the standard's. */
+static void same_types(void) {
+    rs_fmi2GetTypesPlatformTYPE gettypesplatform = fmi2GetTypesPlatform;
+    (void)gettypesplatform;
+    rs_fmi2GetVersionTYPE getversion = fmi2GetVersion;
+    (void)getversion;
+    rs_fmi2SetDebugLoggingTYPE setdebuglogging = fmi2SetDebugLogging;
+    (void)setdebuglogging;
+    rs_fmi2InstantiateTYPE instantiate = fmi2Instantiate;
+    (void)instantiate;
+    rs_fmi2FreeInstanceTYPE freeinstance = fmi2FreeInstance;
+    (void)freeinstance;
+    rs_fmi2SetupExperimentTYPE setupexperiment = fmi2SetupExperiment;
+    (void)setupexperiment;
+    rs_fmi2EnterInitializationModeTYPE enterinitializationmode = fmi2EnterInitializationMode;
+    (void)enterinitializationmode;
+    rs_fmi2ExitInitializationModeTYPE exitinitializationmode = fmi2ExitInitializationMode;
+    (void)exitinitializationmode;
+    rs_fmi2TerminateTYPE terminate = fmi2Terminate;
+    (void)terminate;
+    rs_fmi2ResetTYPE reset = fmi2Reset;
+    (void)reset;
+    rs_fmi2GetRealTYPE getreal = fmi2GetReal;
+    (void)getreal;
+    rs_fmi2GetIntegerTYPE getinteger = fmi2GetInteger;
+    (void)getinteger;
+    rs_fmi2GetBooleanTYPE getboolean = fmi2GetBoolean;
+    (void)getboolean;
+    rs_fmi2GetStringTYPE getstring = fmi2GetString;
+    (void)getstring;
+    rs_fmi2SetRealTYPE setreal = fmi2SetReal;
+    (void)setreal;
+    rs_fmi2SetIntegerTYPE setinteger = fmi2SetInteger;
+    (void)setinteger;
+    rs_fmi2SetBooleanTYPE setboolean = fmi2SetBoolean;
+    (void)setboolean;
+    rs_fmi2SetStringTYPE setstring = fmi2SetString;
+    (void)setstring;
+    rs_fmi2GetFMUstateTYPE getfmustate = fmi2GetFMUstate;
+    (void)getfmustate;
+    rs_fmi2SetFMUstateTYPE setfmustate = fmi2SetFMUstate;
+    (void)setfmustate;
+    rs_fmi2FreeFMUstateTYPE freefmustate = fmi2FreeFMUstate;
+    (void)freefmustate;
+    rs_fmi2SerializedFMUstateSizeTYPE serializedfmustatesize = fmi2SerializedFMUstateSize;
+    (void)serializedfmustatesize;
+    rs_fmi2SerializeFMUstateTYPE serializefmustate = fmi2SerializeFMUstate;
+    (void)serializefmustate;
+    rs_fmi2DeSerializeFMUstateTYPE deserializefmustate = fmi2DeSerializeFMUstate;
+    (void)deserializefmustate;
+    rs_fmi2GetDirectionalDerivativeTYPE getdirectionalderivative = fmi2GetDirectionalDerivative;
+    (void)getdirectionalderivative;
+    rs_fmi2SetRealInputDerivativesTYPE setrealinputderivatives = fmi2SetRealInputDerivatives;
+    (void)setrealinputderivatives;
+    rs_fmi2GetRealOutputDerivativesTYPE getrealoutputderivatives = fmi2GetRealOutputDerivatives;
+    (void)getrealoutputderivatives;
+    rs_fmi2DoStepTYPE dostep = fmi2DoStep;
+    (void)dostep;
+    rs_fmi2CancelStepTYPE cancelstep = fmi2CancelStep;
+    (void)cancelstep;
+    rs_fmi2GetStatusTYPE getstatus = fmi2GetStatus;
+    (void)getstatus;
+    rs_fmi2GetRealStatusTYPE getrealstatus = fmi2GetRealStatus;
+    (void)getrealstatus;
+    rs_fmi2GetIntegerStatusTYPE getintegerstatus = fmi2GetIntegerStatus;
+    (void)getintegerstatus;
+    rs_fmi2GetBooleanStatusTYPE getbooleanstatus = fmi2GetBooleanStatus;
+    (void)getbooleanstatus;
+    rs_fmi2GetStringStatusTYPE getstringstatus = fmi2GetStringStatus;
+    (void)getstringstatus;
+}
 
 #define STEP 1e-3
 #define STEPS_20S 20000
@@ -143,6 +217,7 @@ static int initialize(fmi2Component c) {
 }
 
 int main(int argc, char **argv) {
+    same_types();
     const char *guid;
     fmi2ValueReference vr_p_avg, vr_m;
     Environment env_a = {"A", 0}, env_b = {"B", 0}, env_c = {"C", 0};

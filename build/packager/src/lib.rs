@@ -20,7 +20,7 @@ pub fn root() -> PathBuf {
 }
 
 /// Committed C header of the exported functions.
-pub const COMMITTED_HEADER: &str = "build/BallScrewEHSA.h";
+pub const COMMITTED_HEADER: &str = "build/fmu_framework.h";
 
 /// One FMU crate of the workspace.
 #[derive(Clone, Debug)]
@@ -147,6 +147,15 @@ pub fn package(identifier: &str, description: &fmu_framework::ffi::Described, li
 /// supply the FMI types: tests/c/harness.c checks each of our function types
 /// against the standard's `fmi2...TYPE`.
 pub fn header(root: &Path) -> String {
+    let ffi = root.join("framework/src/ffi");
+    // The function types are referenced by no exported item, so name them.
+    let exports = fs::read_to_string(ffi.join("exports.rs")).expect("framework/src/ffi/exports.rs");
+    let function_types: Vec<String> = exports
+        .lines()
+        .filter_map(|l| l.strip_prefix("pub type "))
+        .filter_map(|l| l.split_once(" = "))
+        .map(|(name, _)| name.to_owned())
+        .collect();
     let config = cbindgen::Config {
         language: cbindgen::Language::C,
         include_guard: Some("FMU_FRAMEWORK_FMI2_H".into()),
@@ -161,7 +170,8 @@ pub fn header(root: &Path) -> String {
         no_includes: true,
         usize_is_size_t: true,
         export: cbindgen::ExportConfig {
-            prefix: Some("rs_".into()),
+            rename: function_types.iter().map(|t| (t.clone(), format!("rs_{t}"))).collect(),
+            include: function_types,
             exclude: [
                 "fmi2Component",
                 "fmi2ComponentEnvironment",
@@ -192,11 +202,9 @@ pub fn header(root: &Path) -> String {
         },
         ..Default::default()
     };
-    let ffi = root.join("framework/src/ffi");
     let mut out = Vec::new();
     cbindgen::Builder::new()
         .with_config(config)
-        .with_src(ffi.join("mod.rs"))
         .with_src(ffi.join("exports.rs"))
         .generate()
         .expect("cbindgen reads the FFI layer")

@@ -6,7 +6,10 @@
 //! The standard headers come from $FMI2_HEADERS (exported by
 //! build/venv.sh), else from fmpy's c-code folder in target/venv.
 
-use fmu_packager::{COMMITTED_HEADER, COMMITTED_XML, root};
+use fmu_packager::{COMMITTED_HEADER, root};
+
+/// BallScrewEHSA's committed description.
+const COMMITTED_XML: &str = "modelDescription/modelDescription.xml";
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -215,14 +218,14 @@ fn c_importer_runs_the_headline_case() {
 fn header_drift_is_a_compile_error() {
     let dir = work_dir("c_harness_drift");
     let header = fs::read_to_string(root().join(COMMITTED_HEADER)).expect("committed header");
-    let original = "fmi2Real communicationStepSize";
+    let original = "typedef fmi2Status (*rs_fmi2DoStepTYPE)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);";
     assert!(
         header.contains(original),
-        "{COMMITTED_HEADER} declares no fmi2DoStep as expected"
+        "{COMMITTED_HEADER} declares no rs_fmi2DoStepTYPE as expected"
     );
     fs::write(
-        dir.join("BallScrewEHSA.h"),
-        header.replace(original, "float communicationStepSize"),
+        dir.join("fmu_framework.h"),
+        header.replace(original, &original.replace("fmi2Real, fmi2Real", "fmi2Real, float")),
     )
     .expect("write the changed header");
     let built = compile(Some(&dir), None, &dir.join("harness.o"));
