@@ -40,7 +40,7 @@ fn invalid_values_are_refused_named_and_not_applied() {
         ("a_base", f64::NEG_INFINITY, "finite"),
     ] {
         let fmu = Fmu::instantiate("bad");
-        let before = fmu.get_all_instantiated();
+        let before = get_all_instantiated(&fmu);
         assert_eq!(fmu.set(name, value), ERROR, "{name} = {value}");
         let message = fmu.log.last();
         assert!(
@@ -48,32 +48,30 @@ fn invalid_values_are_refused_named_and_not_applied() {
             "{message}"
         );
         // The standard's Error state: getters answer, the value is unchanged.
-        assert_eq!(fmu.get_all_instantiated(), before);
+        assert_eq!(get_all_instantiated(&fmu), before);
         assert_eq!(fmu.set("m", 30.0), ERROR, "no set in the Error state");
         assert_eq!(unsafe { fmi2Reset(fmu.c) }, OK);
         assert_eq!(fmu.set("m", 30.0), OK);
     }
 }
 
-impl Fmu {
-    /// All values, read through Initialization Mode's rules: GetReal is not
-    /// allowed in Instantiated, so read from an FMU state's copy.
-    fn get_all_instantiated(&self) -> Vec<f64> {
-        let s = self.state();
-        let bytes = self.serialize(s);
-        let probe = Fmu::instantiate("probe");
-        let copy = probe.deserialize(&bytes).unwrap();
-        let mut probe_state = copy;
-        assert_eq!(unsafe { fmi2SetFMUstate(probe.c, probe_state) }, OK);
-        // Instantiated forbids GetReal; move the probe to Initialization Mode
-        // without touching the values.
-        unsafe { fmi2EnterInitializationMode(probe.c) };
-        let values = probe.get_all();
-        unsafe { fmi2FreeFMUstate(probe.c, &mut probe_state) };
-        let mut own = s;
-        unsafe { fmi2FreeFMUstate(self.c, &mut own) };
-        values
-    }
+/// All values, read through Initialization Mode's rules: GetReal is not
+/// allowed in Instantiated, so read from an FMU state's copy.
+fn get_all_instantiated(fmu: &Fmu) -> Vec<f64> {
+    let s = fmu.state();
+    let bytes = fmu.serialize(s);
+    let probe = Fmu::instantiate("probe");
+    let copy = probe.deserialize(&bytes).unwrap();
+    let mut probe_state = copy;
+    assert_eq!(unsafe { fmi2SetFMUstate(probe.c, probe_state) }, OK);
+    // Instantiated forbids GetReal; move the probe to Initialization Mode
+    // without touching the values.
+    unsafe { fmi2EnterInitializationMode(probe.c) };
+    let values = probe.get_all();
+    unsafe { fmi2FreeFMUstate(probe.c, &mut probe_state) };
+    let mut own = s;
+    unsafe { fmi2FreeFMUstate(fmu.c, &mut own) };
+    values
 }
 
 #[test]
@@ -239,7 +237,8 @@ fn instantiate_checks() {
         unsafe { fmi2FreeInstance(c) };
         made
     };
-    let good = ExportedModel::guid();
+    let good_guid = fmu_framework::xml::guid::<ExportedModel>().unwrap();
+    let good = good_guid.as_str();
     assert!(try_with(1, good, None), "a NULL resource location is fine");
     assert!(try_with(1, good, Some("file:///tmp/resources")));
     assert!(!try_with(1, "{00000000-0000-0000-0000-000000000000}", None));
@@ -463,7 +462,7 @@ fn model_structure_dependencies_match_the_jacobian() {
             let mut d = 0.0;
             let status = unsafe { fmi2GetDirectionalDerivative(fmu.c, &(i as u32), 1, &input, 1, &1.0, &mut d) };
             assert_eq!(status, OK);
-            let declared = var.depends_on.contains(&table[input as usize].slot);
+            let declared = var.depends_on.contains(&table[input as usize].name);
             assert_eq!(
                 d != 0.0,
                 declared,
@@ -585,6 +584,6 @@ fn statuses() {
 #[test]
 fn version_and_platform() {
     let text = |p| unsafe { std::ffi::CStr::from_ptr(p) }.to_str().unwrap().to_owned();
-    assert_eq!(text(fmi2GetVersion()), "2.0");
-    assert_eq!(text(fmi2GetTypesPlatform()), "default");
+    assert_eq!(text(unsafe { fmi2GetVersion() }), "2.0");
+    assert_eq!(text(unsafe { fmi2GetTypesPlatform() }), "default");
 }

@@ -1,7 +1,8 @@
 //! The conformance suite's in-process importer, for BallScrewEHSA's own tests.
 #![allow(dead_code)]
 
-pub use fmu_conformance::importer::{ERROR, OK, Reached, c, callbacks, null};
+#[allow(unused_imports)]
+pub use fmu_conformance::importer::{ERROR, OK, c, callbacks, null};
 use std::ffi::CString;
 
 /// BallScrewEHSA through its exported functions.
