@@ -1,26 +1,93 @@
 #!/usr/bin/env bash
-# Fuzz smoke run for CI: each libFuzzer target for a few seconds on one core
-# (FUZZ_SECONDS, default 15), from the regression inputs. Needs the nightly
-# toolchain; installs cargo-fuzz from crates.io if it is missing. Without
-# nightly it says so and skips (exit 0), unless FUZZ_REQUIRED=1.
-# A finding fails the run and leaves its input in fuzz/artifacts/<target>/:
-# replay it with `FUZZ_INPUT=<file> cargo test --test fuzz_regressions one_input -- --ignored`,
-# and once fixed keep it in fuzz/regressions/<target>/.
-set -euo pipefail
+# Fuzz smoke run for CI: every libFuzzer target that `cargo fuzz list` names
+# (one per model crate, named after it: fuzz/fuzz_targets/<crate>.rs) for a
+# few seconds on one core (FUZZ_SECONDS, default 15), seeded with its model's
+# regression inputs. Prints one line per target on stdout. libFuzzer's output
+# goes to fuzz/artifacts/<target>/smoke.log (the build's to
+# fuzz/artifacts/smoke-build.log) and is printed, on stderr, only on failure.
+#
+# Needs the nightly toolchain: without it, says so and skips (exit 0), unless
+# FUZZ_REQUIRED=1. If `cargo fuzz` is missing it installs cargo-fuzz from
+# crates.io (`cargo +nightly install --locked cargo-fuzz`, which puts the
+# `cargo-fuzz` binary in $CARGO_HOME/bin, by default ~/.cargo/bin).
+#
+# A target's input is one byte that picks the function of
+# fmu_conformance::fuzz (even: deserialize_state, odd: call_sequence) and that
+# function's input. The regression inputs are kept per model and function,
+# without that byte, in fuzz/regressions/<modelIdentifier>/<function>/ (the
+# suite's replay_regressions test replays them); this script adds the byte
+# back to seed the fuzzer with them.
+#
+# A finding fails the run and leaves its input in fuzz/artifacts/<target>/.
+# Replay it outside the fuzzer with
+#   FUZZ_INPUT=fuzz/artifacts/<target>/crash-... cargo test -p fmu_conformance --test <target> replay_regressions
+# and, once fixed, keep it as a regression, without its first byte:
+#   tail -c +2 <file> > fuzz/regressions/<modelIdentifier>/<function>/<what_it_found>
+set -uo pipefail
 cd "$(dirname "$0")"
 seconds="${FUZZ_SECONDS:-15}"
+
+# The regression folder of a target: its crate's modelIdentifier.
+model_of() {
+    case "$1" in
+        ballscrew_ehsa) echo BallScrewEHSA ;;
+        quarter_car_road) echo QuarterCarRoad ;;
+        spring_damper) echo SpringDamper ;;
+        *) return 1 ;;
+    esac
+}
+
 if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
     echo "fuzz smoke: SKIPPED, no nightly toolchain (rustup toolchain install nightly)" >&2
     [ "${FUZZ_REQUIRED:-0}" = 1 ] && exit 1
     exit 0
 fi
 if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
-    echo "fuzz smoke: installing cargo-fuzz" >&2
-    cargo +nightly install --locked cargo-fuzz
+    echo "fuzz smoke: installing cargo-fuzz into ~/.cargo/bin" >&2
+    cargo +nightly install --locked cargo-fuzz || exit 1
 fi
-for target in deserialize_state call_sequence; do
-    mkdir -p "corpus/$target"
-    echo "fuzz smoke: $target for $seconds s" >&2
-    cargo +nightly fuzz run "$target" "corpus/$target" "regressions/$target" -- \
-        -max_total_time="$seconds" -jobs=1 -workers=1 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+
+mkdir -p artifacts
+if ! cargo +nightly fuzz build >artifacts/smoke-build.log 2>&1; then
+    echo "fuzz smoke: the targets do not build (fuzz/artifacts/smoke-build.log):"
+    cat artifacts/smoke-build.log >&2
+    exit 1
+fi
+
+if ! targets="$(cargo +nightly fuzz list)" || [ -z "$targets" ]; then
+    echo "fuzz smoke: FAILED, \`cargo fuzz list\` names no target"
+    exit 1
+fi
+failed=0
+for target in $targets; do
+    if ! model="$(model_of "$target")"; then
+        echo "fuzz smoke: $target: FAILED, no modelIdentifier for it in model_of in fuzz/smoke.sh"
+        failed=1
+        continue
+    fi
+    # The regressions, with the byte that picks their function.
+    seeds="target/smoke-seeds/$target"
+    rm -rf "$seeds"
+    mkdir -p "$seeds" "corpus/$target" "artifacts/$target"
+    for function in deserialize_state call_sequence; do
+        [ "$function" = deserialize_state ] && byte='\000' || byte='\001'
+        for file in "regressions/$model/$function"/*; do
+            [ -f "$file" ] || continue
+            { printf "$byte"; cat "$file"; } >"$seeds/$function-$(basename "$file")"
+        done
+    done
+    log="artifacts/$target/smoke.log"
+    cargo +nightly fuzz run "$target" "corpus/$target" "$seeds" -- \
+        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 >"$log" 2>&1
+    status=$?
+    runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)"
+    if [ "$status" = 0 ]; then
+        echo "fuzz smoke: $target: ${runs:-?} runs in $seconds s, no finding"
+    else
+        finding="$(sed -n 's/.*Test unit written to //p' "$log" | tail -n 1)"
+        echo "fuzz smoke: $target: FAILED (exit $status) after ${runs:-?} runs${finding:+, input $finding}; log fuzz/$log:"
+        cat "$log" >&2
+        failed=1
+    fi
 done
+exit "$failed"

@@ -192,6 +192,8 @@ impl<T: Target> Fmu<T> {
         s
     }
 
+    // An FMU state is an opaque handle that only the FMU dereferences (and checks).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0;
         assert_eq!(unsafe { (T::API.fmi2SerializedFMUstateSize)(self.c, s, &mut size) }, OK);

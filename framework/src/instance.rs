@@ -518,9 +518,9 @@ impl<M: Model> Instance<M> {
         }
         Err(match var.causality {
             Causality::Output | Causality::CalculatedParameter => format!(
-                "{} (value reference {vr}) is a {} and cannot be set",
+                "{} (value reference {vr}) is {} and cannot be set",
                 var.name,
-                var.causality.as_str()
+                article(var.causality.as_str())
             ),
             _ => format!(
                 "{} (value reference {vr}) is a {} {} and can only be set before fmi2ExitInitializationMode",
@@ -643,9 +643,9 @@ impl<M: Model> Instance<M> {
                 var.causality == Causality::Output || initializing && var.causality == Causality::CalculatedParameter;
             if !ok {
                 return Err(format!(
-                    "{} (value reference {vr}) is a {}, not an unknown here",
+                    "{} (value reference {vr}) is {}, not an unknown here",
                     var.name,
-                    var.causality.as_str()
+                    article(var.causality.as_str())
                 ));
             }
         }
@@ -654,9 +654,9 @@ impl<M: Model> Instance<M> {
             let ok = var.causality == Causality::Input || initializing && var.causality == Causality::Parameter;
             if !ok {
                 return Err(format!(
-                    "{} (value reference {vr}) is a {}, not a known here",
+                    "{} (value reference {vr}) is {}, not a known here",
                     var.name,
-                    var.causality.as_str()
+                    article(var.causality.as_str())
                 ));
             }
             if !s.is_finite() {
@@ -814,7 +814,7 @@ fn not_finite(name: &str, x: f64) -> Failure {
 
 /// "a Real", "an Integer".
 fn article(type_name: &str) -> String {
-    let vowel = type_name.starts_with(['A', 'E', 'I', 'O', 'U']);
+    let vowel = type_name.starts_with(['A', 'E', 'I', 'O', 'U', 'a', 'e', 'i', 'o', 'u']);
     format!("{} {type_name}", if vowel { "an" } else { "a" })
 }
 

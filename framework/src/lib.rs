@@ -65,8 +65,8 @@ pub enum Step {
 /// Accepting `fmi2SetRealInputDerivatives`: inputs as polynomials over the
 /// next step (`canInterpolateInputs`).
 pub struct InputDerivatives<M: Model> {
-    /// Highest order accepted (`maxInputDerivativeOrder`... which FMI 2.0 CS
-    /// implies by `canInterpolateInputs`; orders above are refused).
+    /// Highest order accepted (FMI 2.0 CS states only `canInterpolateInputs`;
+    /// orders above this are refused with a message).
     pub max_order: usize,
     /// Why a value is refused, if it is; checked for the whole call before
     /// any value is applied.
@@ -181,7 +181,7 @@ pub fn check_table<M: Model>() -> Result<(), String> {
         {
             return Err(format!("start value {start} of {}: {why}", v.name));
         }
-        if v.depends_on.len() > 0 && v.causality != Causality::Output {
+        if !v.depends_on.is_empty() && v.causality != Causality::Output {
             return Err(format!("{} is not an output but lists dependencies", v.name));
         }
     }

@@ -190,6 +190,8 @@ impl<M, T: std::fmt::Debug> std::fmt::Debug for Variable<M, T> {
     }
 }
 
+// The constructors take a row's fields in the order the tables list them.
+#[allow(clippy::too_many_arguments)]
 impl<M, T> Variable<M, T> {
     const fn real(
         name: &'static str,

@@ -87,20 +87,64 @@ struct Discretisation {
     zv: [[f64; N]; 2],
     /// `G` of [`discretise`], so that `integral v^2 = xi^T G xi`.
     gram: [[f64; N]; N],
+    /// `(cos, sin)` of the excitation's angle over the step, `w h`.
+    rotation: (f64, f64),
+    /// Load and internal power per `v^2`.
+    gains: (f64, f64),
 }
 
 impl Discretisation {
     fn new(params: Params, r_load: f64, step: f64) -> Self {
         let (phi, g) = discretise(&augmented_matrix(&params, r_load), step);
         let row = |i: usize| std::array::from_fn(|j| phi[(i, j)]);
+        let (sin, cos) = (params.excitation_pulsation() * step).sin_cos();
         Self {
             params,
             r_load,
             step,
             zv: [row(0), row(1)],
             gram: std::array::from_fn(|i| std::array::from_fn(|j| g[(i, j)])),
+            rotation: (cos, sin),
+            gains: (params.load_power_gain(r_load), params.internal_power_gain(r_load)),
         }
     }
+}
+
+/// `sin` and `cos` of the excitation's phase `w t` at `time`, carried from
+/// step to step by the step's rotation instead of being recomputed (a sine
+/// and a cosine cost more than the rest of a step). Serialized with the
+/// state, so that a restored run continues bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Phase {
+    pub time: f64,
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl Phase {
+    /// Turned by the small angle `a`, to second order: the third-order term
+    /// `a^3 / 6` is below 2e-19 for the `|a| <= 1e-6` this is used for.
+    fn nudged(self, a: f64, time: f64) -> Self {
+        let half = 0.5 * a * a;
+        Self {
+            time,
+            sin: self.sin * (1.0 - half) + self.cos * a,
+            cos: self.cos * (1.0 - half) - self.sin * a,
+        }
+    }
+}
+
+/// Largest angle by which a carried [`Phase`] is nudged rather than recomputed.
+const NUDGE: f64 = 1e-6;
+
+/// `a . b` over the first `n` entries (4 without the input polynomial).
+fn dot_n<const M: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    (0..M).map(|i| a[i] * b[i]).sum()
+}
+
+/// `xi^T G xi` over the first `M` entries.
+fn quadratic<const M: usize>(g: &[[f64; N]; N], xi: &[f64; N]) -> f64 {
+    (0..M).map(|i| xi[i] * dot_n::<M>(&g[i], xi)).sum()
 }
 
 /// Step sizes within 1e-8 of each other (relative) share one discretisation:
@@ -112,9 +156,6 @@ fn same_step(a: f64, b: f64) -> bool {
     (a - b).abs() <= SHARED_STEP * b.abs()
 }
 
-fn dot(a: &[f64; N], b: &[f64; N]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
 
 /// The BS-EHSA with its state: a pure, exactly integrated simulator.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -138,6 +179,8 @@ pub struct Harvester {
     /// The step size the cached discretisation was built for. Kept in the
     /// serialized state so a restored run rebuilds the very same matrices.
     basis_step: Option<f64>,
+    /// The excitation's phase at the end of the last step.
+    pub phase: Option<Phase>,
     #[serde(skip)]
     cache: Option<Discretisation>,
 }
@@ -161,6 +204,7 @@ impl Harvester {
             e_load: 0.0,
             e_int: 0.0,
             basis_step: None,
+            phase: None,
             cache: None,
         }
     }
@@ -221,26 +265,40 @@ impl Harvester {
     /// Advances by `h > 0` seconds, exactly. The inputs move along their
     /// polynomial to the end of the step; their derivatives are then cleared.
     pub fn step(&mut self, h: f64) {
-        let phase = self.params.excitation_pulsation() * self.time;
-        let (s, c) = phase.sin_cos();
+        let w = self.params.excitation_pulsation();
+        let time = self.time;
+        let start = match self.phase {
+            Some(p) if (w * (time - p.time)).abs() <= NUDGE => p.nudged(w * (time - p.time), time),
+            _ => {
+                let (sin, cos) = (w * time).sin_cos();
+                Phase { time, sin, cos }
+            }
+        };
         let a = self.inputs.a_base;
         let [a1, a2] = self.input_rates.a_base;
-        let xi = [self.z, self.v, s, c, a, a1, a2];
-        let (g_load, g_int) = (
-            self.params.load_power_gain(self.inputs.r_load),
-            self.params.internal_power_gain(self.inputs.r_load),
-        );
+        let xi = [self.z, self.v, start.sin, start.cos, a, a1, a2];
         let d = self.discretisation(h);
-        let mut z = dot(&d.zv[0], &xi);
-        let mut v = dot(&d.zv[1], &xi);
-        let mut v_squared: f64 = (0..N).map(|i| xi[i] * dot(&d.gram[i], &xi)).sum();
+        let (g_load, g_int) = d.gains;
+        // Without the input polynomial its three columns multiply zeros.
+        let polynomial = a != 0.0 || a1 != 0.0 || a2 != 0.0;
+        let (mut z, mut v, mut v_squared) = if polynomial {
+            (dot_n::<N>(&d.zv[0], &xi), dot_n::<N>(&d.zv[1], &xi), quadratic::<N>(&d.gram, &xi))
+        } else {
+            (dot_n::<4>(&d.zv[0], &xi), dot_n::<4>(&d.zv[1], &xi), quadratic::<4>(&d.gram, &xi))
+        };
+        let (cos, sin) = d.rotation;
+        let mut end = Phase {
+            time: time + d.step,
+            sin: start.sin * cos + start.cos * sin,
+            cos: start.cos * cos - start.sin * sin,
+        };
         let (basis, remainder) = (d.step, h - d.step);
         if remainder != 0.0 {
             // The last |remainder| <= 1e-8 h by Taylor expansion to second
             // order: the third-order term is below 1e-24 of the state.
             let p = &self.params;
-            let (w, c_eq) = (p.excitation_pulsation(), p.damping(self.inputs.r_load));
-            let (s, c) = (w * (self.time + basis)).sin_cos();
+            let c_eq = p.damping(self.inputs.r_load);
+            let (s, c) = (end.sin, end.cos);
             // Base acceleration and jerk: the sine's plus the input polynomial's.
             let base = -p.amplitude * w * w * s + a + basis * (a1 + 0.5 * basis * a2);
             let base_jerk = -p.amplitude * w * w * w * c + a1 + basis * a2;
@@ -250,7 +308,9 @@ impl Harvester {
             v_squared += r * v * (v + r * acceleration);
             z += r * (v + 0.5 * r * acceleration);
             v += r * (acceleration + 0.5 * r * jerk);
+            end = end.nudged(w * r, time + h);
         }
+        self.phase = Some(end);
         self.z = z;
         self.v = v;
         self.e_load += g_load * v_squared;

@@ -202,6 +202,7 @@ pub fn get_types_platform() -> *const c_char {
 
 /// `fmi2Instantiate`; `cached` holds the model's GUID once computed (a
 /// static of the exporting crate).
+#[allow(clippy::too_many_arguments)] // fmi2Instantiate's own arguments
 pub unsafe fn instantiate<M: Model>(
     cached: &OnceLock<Result<Guid, ()>>,
     instance_name: fmi2String,

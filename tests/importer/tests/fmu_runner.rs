@@ -3,7 +3,7 @@
 //! dlopens its binary: the headline case (0-20 s at 1 ms), every output
 //! against the physics core stepped alongside, to 1e-12 of its range.
 
-use ballscrew_ehsa::ehsa::{Slot, VARIABLES};
+use ballscrew_ehsa::{Slot, VARIABLES};
 use ballscrew_ehsa::physics::{Harvester, Inputs, Params};
 use fmu_runner::{Fmu, FmuInstance, fmi2Type};
 use std::path::Path;
@@ -29,7 +29,7 @@ fn headline_case_through_fmu_runner() {
     // the physics core's quantities.
     let outputs: Vec<(&str, usize)> = VARIABLES
         .iter()
-        .filter_map(|v| match v.slot {
+        .filter_map(|v| match v.tag {
             Slot::Quantity(q) if v.causality == ballscrew_ehsa::fmi::Causality::Output => Some((v.name, q as usize)),
             _ => None,
         })

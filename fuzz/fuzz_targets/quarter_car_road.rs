@@ -1,0 +1,5 @@
+//! The fuzz target of `quarter_car_road`: fmu_conformance::fuzz's deserialize_state or
+//! call_sequence, picked by the first byte.
+#![no_main]
+
+fmu_conformance::fuzz_target!(quarter_car_road);
