@@ -43,11 +43,11 @@ const A_BASE: Slot = In(Input::ABase);
 macro_rules! param {
     ($field:ident) => {
         Field {
-            get: |e| e.harvester.params.$field,
+            get: |e| e.harvester.params().$field,
             set: |e, x| {
-                e.harvester.params.$field = x;
-                let start = e.harvester.start_time;
-                e.harvester.restart(start);
+                let mut params = *e.harvester.params();
+                params.$field = x;
+                e.harvester.set_params(params);
             },
         }
     };
@@ -156,7 +156,7 @@ impl BallScrewEhsa {
                 .sum::<f64>()
         };
         let h = &self.harvester;
-        let params = h.params.map(|id, x| Dual::new(x, seed_of(P(id))));
+        let params = h.params().map(|id, x| Dual::new(x, seed_of(P(id))));
         let inputs = h.inputs.map(|id, x| Dual::new(x, seed_of(In(id))));
         // The state depends on z0 and v0 only before the first step, which is
         // the only time the framework lets parameters be knowns.
@@ -236,17 +236,34 @@ impl Model for BallScrewEhsa {
 
     fn check_state(&self) -> Result<(), String> {
         let h = &self.harvester;
-        let finite = [h.time, h.start_time, h.z, h.v, h.e_load, h.e_int]
-            .into_iter()
-            .chain(Input::ALL.into_iter().flat_map(|i| h.input_rates.get(i)))
-            .all(f64::is_finite);
-        if !finite {
+        // A step clears the input derivatives and leaves the start time: the
+        // state it moves is this. x * 0 is 0 for a finite x and NaN
+        // otherwise: one branch for all, since this runs after every step.
+        let moved = [h.time, h.z, h.v, h.e_load, h.e_int];
+        if moved.iter().fold(0.0, |sum, x| sum + x * 0.0) != 0.0 {
             return Err("the state holds a non-finite number".into());
         }
         if h.e_load < 0.0 || h.e_int < 0.0 || h.time < h.start_time {
             return Err("the state has negative energy or a time before its start".into());
         }
         Ok(())
+    }
+
+    fn check_restored(&self) -> Result<(), String> {
+        let h = &self.harvester;
+        let rates_finite = Input::ALL
+            .into_iter()
+            .flat_map(|i| h.input_rates.get(i))
+            .chain([h.start_time])
+            .all(f64::is_finite);
+        // A carried phase is a point on the unit circle (to rounding).
+        let phase_finite = h.phase.is_none_or(|p| {
+            [p.time, p.sin, p.cos].iter().all(|x| x.is_finite()) && (p.sin * p.sin + p.cos * p.cos - 1.0).abs() < 1e-9
+        });
+        if !(rates_finite && phase_finite) {
+            return Err("the state holds a non-finite number".into());
+        }
+        self.check_state()
     }
 
     const INPUT_DERIVATIVES: Option<InputDerivatives<Self>> = Some(InputDerivatives {

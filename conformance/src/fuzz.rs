@@ -26,10 +26,12 @@
 //! are the function's input, without that byte.
 
 use crate::Target;
-use crate::importer::{DISCARD, ERROR, Log, OK, WARNING, callbacks, fmi_state_offset, guid};
+use crate::importer::{DISCARD, ERROR, Log, OK, WARNING, callbacks};
 use fmu_framework::ffi::{fmi2Boolean, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String};
 use fmu_framework::{Causality, Model, Type, Variability, capabilities};
+use std::any::TypeId;
 use std::cell::RefCell;
+use std::collections::HashMap;
 use std::ffi::{CStr, CString, c_char};
 use std::marker::PhantomData;
 use std::path::Path;
@@ -98,14 +100,22 @@ fn regressions<T: Target>(function: &str) -> Vec<(String, Vec<u8>)> {
 /// .../call_sequence/, through its function.
 ///
 /// With `FUZZ_INPUT=<file>` set, replays only that file, outside the fuzzer,
-/// on this test binary's model: a file in a folder named `deserialize_state`
+/// on this test binary's model (a relative path is from the repository root
+/// or from conformance/): a file in a folder named `deserialize_state`
 /// or `call_sequence` (a regression) goes to that function; any other (an
 /// artifact of `cargo fuzz run <crate>`, with its selector byte) to
 /// [`fuzz_input`]. E.g.
 /// `FUZZ_INPUT=fuzz/artifacts/spring_damper/crash-... cargo test -p fmu_conformance --test spring_damper replay_regressions`.
 pub fn replay_regressions<T: Target>() {
     if let Some(path) = std::env::var_os("FUZZ_INPUT") {
-        let path = Path::new(&path);
+        // cargo test runs in conformance/: a relative path may be from the
+        // repository root.
+        let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
+        let path = match Path::new(&path) {
+            p if p.is_relative() && !p.exists() => root.join(p),
+            p => p.to_path_buf(),
+        };
+        let path = path.as_path();
         let data = std::fs::read(path).unwrap_or_else(|e| panic!("FUZZ_INPUT={}: {e}", path.display()));
         let folder = path.parent().and_then(Path::file_name).and_then(|f| f.to_str());
         eprintln!("{}: FUZZ_INPUT={}", T::M::INFO.model_identifier, path.display());
@@ -262,6 +272,37 @@ impl<'a, T: Target> Reader<'a, T> {
             k => u32::from(k) % (n + 3),
         }
     }
+}
+
+/// The model's GUID as the importer passes it: `fmu_framework::xml::guid`,
+/// which renders the whole description, computed once per model and thread.
+fn guid<T: Target>() -> CString {
+    thread_local! {
+        static GUIDS: RefCell<HashMap<TypeId, CString>> = RefCell::new(HashMap::new());
+    }
+    GUIDS.with(|guids| {
+        guids
+            .borrow_mut()
+            .entry(TypeId::of::<T>())
+            .or_insert_with(|| {
+                let guid = fmu_framework::xml::guid::<T::M>().expect("the model's table is exportable");
+                CString::new(guid.as_str()).expect("no NUL")
+            })
+            .clone()
+    })
+}
+
+/// Where a serialized FMU state holds its FMI state: the state machine's enum
+/// index (one byte), right after the header's GUID (as
+/// [`crate::importer::fmi_state_offset`], with the GUID computed once).
+fn fmi_state_offset<T: Target>(serialized: &[u8]) -> usize {
+    let guid = guid::<T>();
+    let guid = guid.as_bytes();
+    serialized
+        .windows(guid.len())
+        .position(|w| w == guid)
+        .expect("the serialized state names its GUID")
+        + guid.len()
 }
 
 /// Whether `status` is one `name` may return: fmi2OK or fmi2Error, and from

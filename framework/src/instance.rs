@@ -619,7 +619,7 @@ impl<M: Model> Instance<M> {
                 return Err(format!("the serialized FMU state has {} = {value}", var.name));
             }
         }
-        snapshot.model.check_state()?;
+        snapshot.model.check_restored()?;
         Ok(snapshot)
     }
 

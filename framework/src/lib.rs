@@ -129,9 +129,15 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// success.
     fn do_step(&mut self, time: f64, step: f64) -> Step;
 
-    /// Internal consistency of the state (after every step, and of a
-    /// deserialized state beyond the table checks).
+    /// Whether a step left the state finite and consistent (after every
+    /// step: keep it cheap).
     fn check_state(&self) -> Result<(), String>;
+
+    /// Internal consistency of a deserialized state beyond the table checks:
+    /// everything a step could not have broken as well.
+    fn check_restored(&self) -> Result<(), String> {
+        self.check_state()
+    }
 
     const INPUT_DERIVATIVES: Option<InputDerivatives<Self>> = None;
     const OUTPUT_DERIVATIVES: Option<OutputDerivatives<Self>> = None;

@@ -80,7 +80,6 @@ fn discretise(m: &Mat, h: f64) -> (Mat, Mat) {
 /// What one step size and one set of parameters make of the system.
 #[derive(Clone, Debug)]
 struct Discretisation {
-    params: Params,
     r_load: f64,
     step: f64,
     /// Rows of `exp(M h)` for z and v.
@@ -91,21 +90,39 @@ struct Discretisation {
     rotation: (f64, f64),
     /// Load and internal power per `v^2`.
     gains: (f64, f64),
+    /// `z''` = `accel . [z, v, base acceleration]` (Eq. 6 divided by `m_eq`).
+    accel: [f64; 3],
+    /// `A w^2` and `A w^3`: the sine's acceleration and jerk amplitudes.
+    sine: (f64, f64),
 }
 
 impl Discretisation {
+    // Built once per step size and load: out of line, so that the step's own
+    // frame stays small (inlined, its matrices made every step probe pages).
+    #[cold]
+    #[inline(never)]
     fn new(params: Params, r_load: f64, step: f64) -> Self {
         let (phi, g) = discretise(&augmented_matrix(&params, r_load), step);
         let row = |i: usize| std::array::from_fn(|j| phi[(i, j)]);
         let (sin, cos) = (params.excitation_pulsation() * step).sin_cos();
         Self {
-            params,
             r_load,
             step,
             zv: [row(0), row(1)],
             gram: std::array::from_fn(|i| std::array::from_fn(|j| g[(i, j)])),
             rotation: (cos, sin),
             gains: (params.load_power_gain(r_load), params.internal_power_gain(r_load)),
+            // Eq. 6 is linear in (z, v, base): its coefficients are its
+            // values at the unit vectors.
+            accel: {
+                let c_eq = params.damping(r_load);
+                let at = |z, v, base| stroke_acceleration(&params, c_eq, z, v, base);
+                [at(1.0, 0.0, 0.0), at(0.0, 1.0, 0.0), at(0.0, 0.0, 1.0)]
+            },
+            sine: {
+                let (a, w) = (params.amplitude, params.excitation_pulsation());
+                (a * w * w, a * w * w * w)
+            },
         }
     }
 }
@@ -137,6 +154,13 @@ impl Phase {
 /// Largest angle by which a carried [`Phase`] is nudged rather than recomputed.
 const NUDGE: f64 = 1e-6;
 
+/// Times that differ by a few ulps: an importer's `t + h` against its `n h`.
+/// Below that resolution of the time itself a remainder is no information:
+/// the state is exact for a time that the clock cannot tell apart.
+fn indistinguishable(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(b.abs())
+}
+
 /// `a . b` over the first `n` entries (4 without the input polynomial).
 fn dot_n<const M: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     (0..M).map(|i| a[i] * b[i]).sum()
@@ -160,7 +184,9 @@ fn same_step(a: f64, b: f64) -> bool {
 /// The BS-EHSA with its state: a pure, exactly integrated simulator.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Harvester {
-    pub params: Params,
+    /// Read with [`Harvester::params`], changed with [`Harvester::set_params`]
+    /// (which restarts the run): the cached discretisation follows them.
+    params: Params,
     pub inputs: Inputs,
     /// Input derivatives at the current time, used over the next step only.
     pub input_rates: InputRates,
@@ -211,6 +237,20 @@ impl Harvester {
 
     /// Restarts the run at `start_time` from the initial conditions, keeping
     /// parameters, inputs and the input derivatives set for the first step.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// New parameters: the run restarts at its start time from their
+    /// initial conditions (parameters are fixed over a run).
+    pub fn set_params(&mut self, params: Params) {
+        if params != self.params {
+            self.cache = None;
+        }
+        self.params = params;
+        self.restart(self.start_time);
+    }
+
     pub fn restart(&mut self, start_time: f64) {
         *self = Self {
             cache: self.cache.take(),
@@ -253,7 +293,8 @@ impl Harvester {
         };
         self.basis_step = Some(step);
         let stale = match &self.cache {
-            Some(d) => d.step != step || d.r_load != self.inputs.r_load || d.params != self.params,
+            // Parameters change only through set_params, which drops the cache.
+            Some(d) => d.step != step || d.r_load != self.inputs.r_load,
             None => true,
         };
         if stale {
@@ -268,6 +309,7 @@ impl Harvester {
         let w = self.params.excitation_pulsation();
         let time = self.time;
         let start = match self.phase {
+            Some(p) if indistinguishable(time, p.time) => p,
             Some(p) if (w * (time - p.time)).abs() <= NUDGE => p.nudged(w * (time - p.time), time),
             _ => {
                 let (sin, cos) = (w * time).sin_cos();
@@ -279,6 +321,7 @@ impl Harvester {
         let xi = [self.z, self.v, start.sin, start.cos, a, a1, a2];
         let d = self.discretisation(h);
         let (g_load, g_int) = d.gains;
+        let ([k_z, k_v, k_base], (sine_accel, sine_jerk)) = (d.accel, d.sine);
         // Without the input polynomial its three columns multiply zeros.
         let polynomial = a != 0.0 || a1 != 0.0 || a2 != 0.0;
         let (mut z, mut v, mut v_squared) = if polynomial {
@@ -293,22 +336,22 @@ impl Harvester {
             cos: start.cos * cos - start.sin * sin,
         };
         let (basis, remainder) = (d.step, h - d.step);
-        if remainder != 0.0 {
+        if !indistinguishable(time + h, time + basis) {
             // The last |remainder| <= 1e-8 h by Taylor expansion to second
             // order: the third-order term is below 1e-24 of the state.
-            let p = &self.params;
-            let c_eq = p.damping(self.inputs.r_load);
             let (s, c) = (end.sin, end.cos);
             // Base acceleration and jerk: the sine's plus the input polynomial's.
-            let base = -p.amplitude * w * w * s + a + basis * (a1 + 0.5 * basis * a2);
-            let base_jerk = -p.amplitude * w * w * w * c + a1 + basis * a2;
-            let acceleration = stroke_acceleration(p, c_eq, z, v, base);
-            let jerk = stroke_acceleration(p, c_eq, v, acceleration, base_jerk);
+            let base = -sine_accel * s + a + basis * (a1 + 0.5 * basis * a2);
+            let base_jerk = -sine_jerk * c + a1 + basis * a2;
+            let acceleration = k_z * z + k_v * v + k_base * base;
+            let jerk = k_z * v + k_v * acceleration + k_base * base_jerk;
             let r = remainder;
             v_squared += r * v * (v + r * acceleration);
             z += r * (v + 0.5 * r * acceleration);
             v += r * (acceleration + 0.5 * r * jerk);
             end = end.nudged(w * r, time + h);
+        } else {
+            end.time = time + h;
         }
         self.phase = Some(end);
         self.z = z;
