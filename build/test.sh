@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# The whole test suite: formatting, lints, docs, Rust tests, and the Python
-# tests that load the packaged FMU through fmpy.
+# The whole test suite: formatting, lints, docs, Rust tests (the conformance
+# suite on every FMU), the load/unload leak cycles (and valgrind), a fuzz
+# smoke run, and the Python tests that load the packaged FMUs through fmpy.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source build/venv.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-cargo clippy --example quarter_car_road --no-default-features --features quarter-car-fmu --quiet -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 cargo fmu
 cargo test --workspace
+bash build/valgrind_cycles.sh
 FUZZ_SECONDS=15 bash fuzz/smoke.sh
 python -m pytest tests/python

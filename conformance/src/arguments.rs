@@ -8,7 +8,7 @@
 //! The variables come from [`Roles`]. A call that needs a capability the
 //! model lacks (input or output derivatives, directional derivatives) is
 //! refused for that first, with the capability named: where a case's
-//! message depends on one, [`needs`] gives the message expected of the model.
+//! message depends on one, `needs` gives the message expected of the model.
 
 use crate::importer::{ERROR, Log, OK, c, callbacks, fmi_state_offset, guid, null};
 use crate::{Fmu, Reached, Roles, Target};

@@ -6,6 +6,7 @@
 //! the only place with `unsafe` and C types).
 
 #![deny(unsafe_code)]
+#![warn(clippy::undocumented_unsafe_blocks)]
 
 pub mod docs;
 #[allow(unsafe_code)]

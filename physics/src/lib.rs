@@ -5,6 +5,8 @@
 //! `m_eq z'' + c_eq z' + k z = -m y''`, where the base motion `y` is the
 //! paper's internal sine `A sin(2 pi f t)` plus an external base motion.
 
+#![forbid(unsafe_code)]
+
 mod closed_form;
 pub mod harmonic;
 mod outputs;

@@ -119,6 +119,7 @@ macro_rules! export_fmi2 {
                 buffer: *mut c_char,
                 size: size_t,
             ) -> size_t {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { describe::<M>(what, buffer, size) }
             }
 
@@ -177,6 +178,7 @@ macro_rules! export_fmi2 {
                 nCategories: size_t,
                 categories: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { set_debug_logging::<M>(c, loggingOn, nCategories, categories) }
             }
 
@@ -190,6 +192,7 @@ macro_rules! export_fmi2 {
                 visible: fmi2Boolean,
                 loggingOn: fmi2Boolean,
             ) -> fmi2Component {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe {
                     instantiate::<M>(
                         &GUID,
@@ -206,6 +209,7 @@ macro_rules! export_fmi2 {
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { free_instance::<M>(c) }
             }
 
@@ -218,26 +222,31 @@ macro_rules! export_fmi2 {
                 stopTimeDefined: fmi2Boolean,
                 stopTime: fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { setup_experiment::<M>(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { simple::<M>(c, Call::EnterInitializationMode) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { simple::<M>(c, Call::ExitInitializationMode) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { simple::<M>(c, Call::Terminate) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { simple::<M>(c, Call::Reset) }
             }
 
@@ -248,6 +257,7 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_real::<M>(c, vr, nvr, value) }
             }
 
@@ -258,6 +268,7 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_integer::<M>(c, vr, nvr, value) }
             }
 
@@ -268,6 +279,7 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { other_type::<M, _>(c, Call::GetBoolean, vr, nvr, value.cast_const()) }
             }
 
@@ -278,6 +290,7 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *mut fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { other_type::<M, _>(c, Call::GetString, vr, nvr, value.cast_const()) }
             }
 
@@ -288,6 +301,7 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { set_real::<M>(c, vr, nvr, value) }
             }
 
@@ -298,6 +312,7 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { set_integer::<M>(c, vr, nvr, value) }
             }
 
@@ -308,6 +323,7 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *const fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { other_type::<M, _>(c, Call::SetBoolean, vr, nvr, value) }
             }
 
@@ -318,21 +334,25 @@ macro_rules! export_fmi2 {
                 nvr: size_t,
                 value: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { other_type::<M, _>(c, Call::SetString, vr, nvr, value) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_fmu_state::<M>(c, FMUstate) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { set_fmu_state::<M>(c, FMUstate) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { free_fmu_state::<M>(c, FMUstate) }
             }
 
@@ -342,6 +362,7 @@ macro_rules! export_fmi2 {
                 FMUstate: fmi2FMUstate,
                 size: *mut size_t,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { serialized_fmu_state_size::<M>(c, FMUstate, size) }
             }
 
@@ -352,6 +373,7 @@ macro_rules! export_fmi2 {
                 serializedState: *mut fmi2Byte,
                 size: size_t,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { serialize_fmu_state::<M>(c, FMUstate, serializedState, size) }
             }
 
@@ -362,6 +384,7 @@ macro_rules! export_fmi2 {
                 size: size_t,
                 FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { deserialize_fmu_state::<M>(c, serializedState, size, FMUstate) }
             }
 
@@ -375,6 +398,7 @@ macro_rules! export_fmi2 {
                 dvKnown: *const fmi2Real,
                 dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_directional_derivative::<M>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown) }
             }
 
@@ -386,6 +410,7 @@ macro_rules! export_fmi2 {
                 order: *const fmi2Integer,
                 value: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { set_real_input_derivatives::<M>(c, vr, nvr, order, value) }
             }
 
@@ -397,6 +422,7 @@ macro_rules! export_fmi2 {
                 order: *const fmi2Integer,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_real_output_derivatives::<M>(c, vr, nvr, order, value) }
             }
 
@@ -407,6 +433,7 @@ macro_rules! export_fmi2 {
                 communicationStepSize: fmi2Real,
                 noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe {
                     do_step::<M>(
                         c,
@@ -419,16 +446,19 @@ macro_rules! export_fmi2 {
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { simple::<M>(c, Call::CancelStep) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_status::<M, _>(c, Call::GetStatus, s, value, |i, k| i.status(k).map(status)) }
             }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_status::<M, _>(c, Call::GetRealStatus, s, value, |i, k| i.real_status(k)) }
             }
 
@@ -438,6 +468,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe {
                     get_status::<M, _>(c, Call::GetIntegerStatus, s, value, |_, k| {
                         Err(format!("{k:?} is not a status of type fmi2Integer"))
@@ -451,6 +482,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe {
                     get_status::<M, _>(c, Call::GetBooleanStatus, s, value, |i, k| {
                         i.boolean_status(k).map(bool_to_c)
@@ -464,6 +496,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe {
                     get_status::<M, _>(c, Call::GetStringStatus, s, value, |i, k| {
                         i.string_status(k).map(|_| ptr::null::<c_char>())

@@ -139,6 +139,7 @@ unsafe fn guarded<M: Model>(
     body: impl FnOnce(&mut Instance<M>, &mut Vec<*mut Snapshot<M>>) -> Result<Status, Failure>,
 ) -> fmi2Status {
     let result = catching(|| {
+        // SAFETY: `component` refuses NULL, misaligned and foreign pointers.
         let Some(comp) = (unsafe { component::<M>(c) }) else {
             return Status::Error;
         };
@@ -148,6 +149,7 @@ unsafe fn guarded<M: Model>(
     match result {
         Ok(s) => status(s),
         Err(payload) => {
+            // SAFETY: the same pointer, checked again by `component` after the panic.
             if let Some(comp) = unsafe { component::<M>(c) } {
                 let message = format!("{}: internal error: {}", call.name(), panic_message(&*payload));
                 let _ = catching(|| comp.instance.fail(&message));
@@ -174,6 +176,7 @@ unsafe fn slice<'a, T>(ptr: *const T, n: size_t, what: &str) -> Result<&'a [T], 
 }
 
 unsafe fn slice_mut<'a, T>(ptr: *mut T, n: size_t, what: &str) -> Result<&'a mut [T], Failure> {
+    // SAFETY: the caller's contract, as for `slice`, checked there.
     unsafe { slice(ptr.cast_const(), n, what) }?;
     if n == 0 {
         return Ok(&mut []);
@@ -220,6 +223,7 @@ pub unsafe fn instantiate<M: Model>(
         }
         // SAFETY: checked non-NULL; copied, so the importer may free it later.
         let (logger, environment) = unsafe { ((*functions).logger, (*functions).componentEnvironment) };
+        // SAFETY: instanceName is NULL or a NUL-terminated C string (FMI 2.0).
         let name = unsafe { string(instance_name) };
         let c_name = c_string(name.as_deref().unwrap_or(""));
         let log: super::instance::Logger = Box::new(move |s: Status, category: &str, message: &str| {
@@ -243,10 +247,12 @@ pub unsafe fn instantiate<M: Model>(
             log(Status::Error, "logStatusError", "fmi2Instantiate: instanceName is NULL");
             return ptr::null_mut();
         };
+        // SAFETY: fmuGUID is NULL or a NUL-terminated C string.
         let Some(guid) = (unsafe { string(guid) }) else {
             log(Status::Error, "logStatusError", "fmi2Instantiate: fmuGUID is NULL");
             return ptr::null_mut();
         };
+        // SAFETY: fmuResourceLocation is NULL or a NUL-terminated C string.
         let resources = unsafe { string(resource_location) };
         // The table's own check fails only for a model that should never have
         // been packaged; the reason is not cached (it would need the heap).
@@ -276,13 +282,16 @@ pub unsafe fn instantiate<M: Model>(
 
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     let _ = catching(|| {
+        // SAFETY: `component` refuses NULL, misaligned and foreign pointers.
         if let Some(comp) = unsafe { component::<M>(c) } {
             comp.instance.trace(|| "fmi2FreeInstance".into());
             comp.cookie = FREED;
             // SAFETY: every pointer in `states` came from Box::into_raw.
             for state in comp.states.drain(..) {
+                // SAFETY: every pointer in `states` came from Box::into_raw and is freed once.
                 drop(unsafe { Box::from_raw(state) });
             }
+            // SAFETY: a live component of ours (checked above, now marked freed), from Box::into_raw.
             drop(unsafe { Box::from_raw(c.cast::<Component<M>>()) });
         }
     });
@@ -294,6 +303,9 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: size_t,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SetDebugLogging, |inst, _| {
             let pointers = slice(categories, n, "categories[]")?;
@@ -316,6 +328,9 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SetupExperiment, |inst, _| {
             inst.trace(|| format!("fmi2SetupExperiment: startTime = {start_time}, stopTime = {stop_time} (defined: {stop_time_defined})"));
@@ -328,6 +343,9 @@ pub unsafe fn setup_experiment<M: Model>(
 
 /// The calls that take only the instance.
 pub unsafe fn simple<M: Model>(c: fmi2Component, call: Call) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, call, |inst, _| {
             inst.trace(|| call.name().into());
@@ -350,6 +368,9 @@ pub unsafe fn get_real<M: Model>(
     n: size_t,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::GetReal, |inst, _| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -366,6 +387,9 @@ pub unsafe fn set_real<M: Model>(
     n: size_t,
     value: *const fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SetReal, |inst, _| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -383,6 +407,9 @@ pub unsafe fn get_integer<M: Model>(
     n: size_t,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::GetInteger, |inst, _| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -399,6 +426,9 @@ pub unsafe fn set_integer<M: Model>(
     n: size_t,
     value: *const fmi2Integer,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SetInteger, |inst, _| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -423,6 +453,9 @@ pub unsafe fn other_type<M: Model, T>(
         Call::GetBoolean | Call::SetBoolean => "a Boolean",
         _ => "a String",
     };
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, call, |inst, _| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -434,6 +467,9 @@ pub unsafe fn other_type<M: Model, T>(
 }
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::GetFMUstate, |inst, states| {
             let slot = slice_mut(state, 1, "FMUstate")?;
@@ -467,6 +503,9 @@ fn store_state<M: Model>(
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SetFMUstate, |inst, states| {
             let known = Component::<M>::owns_in(states, state)?;
@@ -491,6 +530,9 @@ impl<M: Model> Component<M> {
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::FreeFMUstate, |_, states| {
             let slot = slice_mut(state, 1, "FMUstate")?;
@@ -511,6 +553,9 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut size_t,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SerializedFMUstateSize, |inst, states| {
             let out = slice_mut(size, 1, "size")?;
@@ -527,6 +572,9 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi2Byte,
     size: size_t,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SerializeFMUstate, |inst, states| {
             let known = Component::<M>::owns_in(states, state)?;
@@ -550,6 +598,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: size_t,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::DeSerializeFMUstate, |inst, states| {
             let data = slice(bytes.cast::<u8>(), size, "serializedState[]")?;
@@ -569,6 +620,9 @@ pub unsafe fn get_directional_derivative<M: Model>(
     dv_known: *const fmi2Real,
     dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::GetDirectionalDerivative, |inst, _| {
             let unknowns = slice(unknown, n_unknown, "vUnknown_ref[]")?;
@@ -588,6 +642,9 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::SetRealInputDerivatives, |inst, _| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -607,6 +664,9 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::GetRealOutputDerivatives, |inst, _| {
             let vrs = slice(vr, n, "vr[]")?;
@@ -624,6 +684,9 @@ pub unsafe fn do_step<M: Model>(
     step: fmi2Real,
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, Call::DoStep, |inst, _| {
             inst.trace(|| {
@@ -642,6 +705,9 @@ pub unsafe fn get_status<M: Model, T>(
     value: *mut T,
     answer: impl FnOnce(&Instance<M>, StatusKind) -> Result<T, Failure>,
 ) -> fmi2Status {
+    // SAFETY: `guarded` uses `c` only if it is a live component of ours; the
+    // importer's arrays become slices through `slice`/`slice_mut`, which refuse
+    // NULL, misaligned and oversized ones.
     unsafe {
         guarded::<M>(c, call, |inst, _| {
             let out = slice_mut(value, 1, "value")?;
@@ -675,6 +741,7 @@ pub unsafe fn describe<M: Model>(what: c_int, buffer: *mut c_char, size: size_t)
         return size_t::MAX;
     };
     if text.len() < size
+        // SAFETY: `buffer` has `size` writable bytes (the caller's contract); slice_mut checks it.
         && let Ok(out) = unsafe { slice_mut(buffer.cast::<u8>(), size, "buffer") }
     {
         out[..text.len()].copy_from_slice(text.as_bytes());
