@@ -15,12 +15,12 @@
 # fmu_conformance::fuzz (even: deserialize_state, odd: call_sequence) and that
 # function's input. The regression inputs are kept per model and function,
 # without that byte, in fuzz/regressions/<modelIdentifier>/<function>/ (the
-# suite's replay_regressions test replays them); this script adds the byte
+# suite's fuzz_regressions test replays them); this script adds the byte
 # back to seed the fuzzer with them.
 #
 # A finding fails the run and leaves its input in fuzz/artifacts/<target>/.
 # Replay it outside the fuzzer with
-#   FUZZ_INPUT=fuzz/artifacts/<target>/crash-... cargo test -p fmu_conformance --test <target> replay_regressions
+#   FUZZ_INPUT=fuzz/artifacts/<target>/crash-... cargo test -p fmu_conformance --test <target> fuzz_regressions
 # and, once fixed, keep it as a regression, without its first byte:
 #   tail -c +2 <file> > fuzz/regressions/<modelIdentifier>/<function>/<what_it_found>
 set -uo pipefail

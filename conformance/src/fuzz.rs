@@ -1,8 +1,8 @@
 //! The fuzz harness, generic over the model: the decoding of a fuzz input
 //! into calls and the checks made after each. The libFuzzer targets in
 //! `fuzz/fuzz_targets/<crate>.rs` ([`fuzz_target!`](crate::fuzz_target), one
-//! per model) and the suite's [`replay_regressions`] and
-//! [`pseudo_random_inputs`] run the very same functions, so that a normal
+//! per model) and the suite's [`fuzz_regressions`] and
+//! [`fuzz_pseudo_random_inputs`] run the very same functions, so that a normal
 //! `cargo test` replays the inputs exactly as the fuzzer ran them.
 //! Everything goes through the model's exported C functions ([`Target::API`]),
 //! as an importer calls them.
@@ -96,8 +96,8 @@ fn regressions<T: Target>(function: &str) -> Vec<(String, Vec<u8>)> {
 }
 
 /// Replays every input that once failed, in
-/// fuzz/regressions/<modelIdentifier>/deserialize_state/ and
-/// .../call_sequence/, through its function.
+/// `fuzz/regressions/<modelIdentifier>/deserialize_state/` and
+/// `.../call_sequence/`, through its function.
 ///
 /// With `FUZZ_INPUT=<file>` set, replays only that file, outside the fuzzer,
 /// on this test binary's model (a relative path is from the repository root
@@ -105,8 +105,8 @@ fn regressions<T: Target>(function: &str) -> Vec<(String, Vec<u8>)> {
 /// or `call_sequence` (a regression) goes to that function; any other (an
 /// artifact of `cargo fuzz run <crate>`, with its selector byte) to
 /// [`fuzz_input`]. E.g.
-/// `FUZZ_INPUT=fuzz/artifacts/spring_damper/crash-... cargo test -p fmu_conformance --test spring_damper replay_regressions`.
-pub fn replay_regressions<T: Target>() {
+/// `FUZZ_INPUT=fuzz/artifacts/spring_damper/crash-... cargo test -p fmu_conformance --test spring_damper fuzz_regressions`.
+pub fn fuzz_regressions<T: Target>() {
     if let Some(path) = std::env::var_os("FUZZ_INPUT") {
         // cargo test runs in conformance/: a relative path may be from the
         // repository root.
@@ -139,7 +139,7 @@ pub fn replay_regressions<T: Target>() {
 
 /// Both functions on a fixed set of pseudo-random inputs, so that the harness
 /// itself is exercised on every run.
-pub fn pseudo_random_inputs<T: Target>() {
+pub fn fuzz_pseudo_random_inputs<T: Target>() {
     for input in pseudo_random(0x5eed_0001, 200, 96) {
         deserialize_state::<T>(&input);
     }

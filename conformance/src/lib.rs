@@ -95,8 +95,8 @@ macro_rules! suite {
             no_alloc::fmu_state_in_place_allocates_nothing,
             threads::eight_threads_equal_eight_serial_runs,
             threads::concurrent_instantiation_and_free,
-            fuzz::replay_regressions,
-            fuzz::pseudo_random_inputs,
+            fuzz::fuzz_regressions,
+            fuzz::fuzz_pseudo_random_inputs,
         );
     };
 }
