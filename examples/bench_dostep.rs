@@ -305,13 +305,16 @@ fn main() {
     });
     println!("headline case: P_avg = {p_avg:.4} W after 20 s at 1 ms (expected 1239.6)");
 
-    // fmi2DoStep alone: 20000 steps from a fresh start, repeated.
+    // fmi2DoStep alone, in a long run: batches of 20000 steps continuing one
+    // another (the discretisation for 1 ms built once, as in any run).
     let fmu = Fmu::new(&api, &guid, &callbacks);
+    fmu.initialize();
+    let mut done = 0;
     let (step_best, step_median) = time_per_op(25, STEPS, || {
-        check(unsafe { (api.reset)(fmu.c) }, "fmi2Reset");
-        fmu.initialize();
-        fmu.run(0, STEPS);
+        fmu.run(done, done + STEPS);
+        done += STEPS;
     });
+    check(unsafe { (api.reset)(fmu.c) }, "fmi2Reset");
 
     // The floor, with a rotation-like Phi so that the state stays bounded.
     let (c, s) = (0.999_999_5f64, 0.001f64);
@@ -383,7 +386,7 @@ fn main() {
 
     let rows = [
         (
-            "fmi2DoStep, 1 ms step (20000 steps a run)".to_owned(),
+            "fmi2DoStep, 1 ms step (steady state)".to_owned(),
             step_best,
             step_median,
         ),

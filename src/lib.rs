@@ -243,9 +243,6 @@ impl Model for BallScrewEhsa {
         if moved.iter().fold(0.0, |sum, x| sum + x * 0.0) != 0.0 {
             return Err("the state holds a non-finite number".into());
         }
-        if h.e_load < 0.0 || h.e_int < 0.0 || h.time < h.start_time {
-            return Err("the state has negative energy or a time before its start".into());
-        }
         Ok(())
     }
 
@@ -262,6 +259,10 @@ impl Model for BallScrewEhsa {
         });
         if !(rates_finite && phase_finite) {
             return Err("the state holds a non-finite number".into());
+        }
+        // A step adds the integral of a square and moves time forward.
+        if h.e_load < 0.0 || h.e_int < 0.0 || h.time < h.start_time {
+            return Err("the state has negative energy or a time before its start".into());
         }
         self.check_state()
     }

@@ -221,7 +221,9 @@ pub struct Instance<M: Model> {
 /// by the rounding of its own arithmetic (`t + h` against `n * h`): allow a
 /// thousand ulps of the time, far below any meaningful step.
 fn same_time(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e3 * f64::EPSILON * a.abs().max(b.abs()).max(1.0)
+    // |a| + 1 for the scale: |a| and |b| agree where it matters, and near 0
+    // the tolerance stays absolute.
+    (a - b).abs() <= 1e3 * f64::EPSILON * (a.abs() + 1.0)
 }
 
 impl<M: Model> Instance<M> {

@@ -158,7 +158,8 @@ const NUDGE: f64 = 1e-6;
 /// Below that resolution of the time itself a remainder is no information:
 /// the state is exact for a time that the clock cannot tell apart.
 fn indistinguishable(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(b.abs())
+    // |a| for the scale: within a few ulps, |a| and |b| are the same.
+    (a - b).abs() <= 4.0 * f64::EPSILON * a.abs()
 }
 
 /// `a . b` over the first `n` entries (4 without the input polynomial).
@@ -166,9 +167,12 @@ fn dot_n<const M: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     (0..M).map(|i| a[i] * b[i]).sum()
 }
 
-/// `xi^T G xi` over the first `M` entries.
+/// `xi^T G xi` over the first `M` entries, `G` symmetric: the diagonal and
+/// twice the upper triangle.
 fn quadratic<const M: usize>(g: &[[f64; N]; N], xi: &[f64; N]) -> f64 {
-    (0..M).map(|i| xi[i] * dot_n::<M>(&g[i], xi)).sum()
+    (0..M)
+        .map(|i| xi[i] * (g[i][i] * xi[i] + 2.0 * (i + 1..M).map(|j| g[i][j] * xi[j]).sum::<f64>()))
+        .sum()
 }
 
 /// Step sizes within 1e-8 of each other (relative) share one discretisation:
@@ -336,7 +340,7 @@ impl Harvester {
             cos: start.cos * cos - start.sin * sin,
         };
         let (basis, remainder) = (d.step, h - d.step);
-        if !indistinguishable(time + h, time + basis) {
+        if remainder != 0.0 && !indistinguishable(time + h, time + basis) {
             // The last |remainder| <= 1e-8 h by Taylor expansion to second
             // order: the third-order term is below 1e-24 of the state.
             let (s, c) = (end.sin, end.cos);
@@ -358,16 +362,20 @@ impl Harvester {
         self.v = v;
         self.e_load += g_load * v_squared;
         self.e_int += g_int * v_squared;
-        let advance = |x: &mut f64, [r1, r2]: [f64; 2]| *x += h * (r1 + 0.5 * h * r2);
-        advance(&mut self.inputs.y_base, self.input_rates.y_base);
-        advance(&mut self.inputs.v_base, self.input_rates.v_base);
-        advance(&mut self.inputs.a_base, self.input_rates.a_base);
-        self.input_rates = InputRates {
-            r_load: [0.0; 2],
-            y_base: [0.0; 2],
-            v_base: [0.0; 2],
-            a_base: [0.0; 2],
-        };
+        let rates = &self.input_rates;
+        let moving = [rates.y_base, rates.v_base, rates.a_base];
+        if moving.as_flattened().iter().any(|&r| r != 0.0) {
+            let advance = |x: &mut f64, [r1, r2]: [f64; 2]| *x += h * (r1 + 0.5 * h * r2);
+            advance(&mut self.inputs.y_base, self.input_rates.y_base);
+            advance(&mut self.inputs.v_base, self.input_rates.v_base);
+            advance(&mut self.inputs.a_base, self.input_rates.a_base);
+            self.input_rates = InputRates {
+                r_load: [0.0; 2],
+                y_base: [0.0; 2],
+                v_base: [0.0; 2],
+                a_base: [0.0; 2],
+            };
+        }
         self.time += h;
     }
 
