@@ -1,9 +1,12 @@
 //! Criterion benchmarks of the C API, called in process as an importer calls
-//! it: `cargo bench --bench fmi`. Target: at most 100 ns per 1-ms fmi2DoStep.
+//! it: `cargo bench --bench fmi`. Target: a 1-ms fmi2DoStep at most 3 times
+//! the floor, the bare 4x4 state map plus the energy quadratic form
+//! (`floor` below; examples/bench_dostep.rs prints the ratio).
 #![allow(unsafe_code)]
 
 #[path = "../tests/common/mod.rs"]
 mod common;
+mod floor;
 
 use ballscrew_ehsa::ExportedModel;
 use ballscrew_ehsa::fmi2::*;
@@ -17,6 +20,11 @@ use std::time::Duration;
 
 fn do_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("fmi2DoStep");
+    let (phi, gram) = black_box(floor::matrices());
+    let (mut x, mut energy) = ([1e-2, 0.0, 0.0, 1.0], 0.0);
+    group.bench_function("floor: bare 4x4 state map + energy quadratic form", |b| {
+        b.iter(|| floor::bare_update(&phi, &gram, black_box(&mut x), &mut energy))
+    });
     // One 1-ms step, the discretisation cached (as in any fixed-step run).
     let fmu = Fmu::ready(&[]);
     fmu.run(10, 1e-3);

@@ -19,6 +19,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+#[path = "../benches/floor.rs"]
+mod floor;
+
 type Component = *mut c_void;
 type FmuState = *mut c_void;
 type Status = c_int;
@@ -258,26 +261,6 @@ fn guid_and_p_avg() -> (CString, u32) {
     (CString::new(guid).expect("GUID"), vr)
 }
 
-/// The floor of any exact stepper of this model: the 4x4 state map of
-/// (z, v, sin, cos) and the load energy's quadratic form, x' = Phi x and
-/// E += x^T G x, in plain arrays. fmi2DoStep does this plus the FMI layer
-/// (checks, time, state check) and the model's glue.
-fn bare_update(phi: &[[f64; 4]; 4], gram: &[[f64; 4]; 4], x: &mut [f64; 4], energy: &mut f64) {
-    let mut next = [0.0; 4];
-    let mut quadratic = 0.0;
-    for i in 0..4 {
-        let (mut row, mut g) = (0.0, 0.0);
-        for j in 0..4 {
-            row += phi[i][j] * x[j];
-            g += gram[i][j] * x[j];
-        }
-        next[i] = row;
-        quadratic += x[i] * g;
-    }
-    *x = next;
-    *energy += quadratic;
-}
-
 fn main() {
     let (path, origin, extracted) = library();
     let api = Api::load(&path);
@@ -317,13 +300,11 @@ fn main() {
     check(unsafe { (api.reset)(fmu.c) }, "fmi2Reset");
 
     // The floor, with a rotation-like Phi so that the state stays bounded.
-    let (c, s) = (0.999_999_5f64, 0.001f64);
-    let phi = black_box([[c, s, 0.0, 0.0], [-s, c, 0.0, 0.0], [0.0, 0.0, c, s], [0.0, 0.0, -s, c]]);
-    let gram = black_box([[1e-3, 0.0, 0.0, 0.0], [0.0, 1e-3, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0], [0.0; 4]]);
+    let (phi, gram) = black_box(floor::matrices());
     let (mut x, mut energy) = ([1e-2, 0.0, 0.0, 1.0], 0.0);
     let (floor_best, floor_median) = time_per_op(25, STEPS, || {
         for _ in 0..STEPS {
-            bare_update(&phi, &gram, black_box(&mut x), &mut energy);
+            floor::bare_update(&phi, &gram, black_box(&mut x), &mut energy);
         }
     });
     black_box((x, energy));
