@@ -296,13 +296,7 @@ fn guid<T: Target>() -> CString {
 /// index (one byte), right after the header's GUID (as
 /// [`crate::importer::fmi_state_offset`], with the GUID computed once).
 fn fmi_state_offset<T: Target>(serialized: &[u8]) -> usize {
-    let guid = guid::<T>();
-    let guid = guid.as_bytes();
-    serialized
-        .windows(guid.len())
-        .position(|w| w == guid)
-        .expect("the serialized state names its GUID")
-        + guid.len()
+    crate::importer::fmi_state_offset_after(serialized, guid::<T>().as_bytes())
 }
 
 /// Whether `status` is one `name` may return: fmi2OK or fmi2Error, and from

@@ -308,8 +308,11 @@ impl Reached {
 /// Where a serialized FMU state holds its FMI state: the state machine's enum
 /// index (one byte), right after the header's GUID.
 pub fn fmi_state_offset<T: Target>(serialized: &[u8]) -> usize {
-    let guid = guid::<T>();
-    let guid = guid.as_bytes();
+    fmi_state_offset_after(serialized, guid::<T>().as_bytes())
+}
+
+/// [`fmi_state_offset`] for a GUID at hand.
+pub fn fmi_state_offset_after(serialized: &[u8], guid: &[u8]) -> usize {
     serialized
         .windows(guid.len())
         .position(|w| w == guid)

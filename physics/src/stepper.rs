@@ -184,7 +184,6 @@ fn same_step(a: f64, b: f64) -> bool {
     (a - b).abs() <= SHARED_STEP * b.abs()
 }
 
-
 /// The BS-EHSA with its state: a pure, exactly integrated simulator.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Harvester {
@@ -329,9 +328,17 @@ impl Harvester {
         // Without the input polynomial its three columns multiply zeros.
         let polynomial = a != 0.0 || a1 != 0.0 || a2 != 0.0;
         let (mut z, mut v, mut v_squared) = if polynomial {
-            (dot_n::<N>(&d.zv[0], &xi), dot_n::<N>(&d.zv[1], &xi), quadratic::<N>(&d.gram, &xi))
+            (
+                dot_n::<N>(&d.zv[0], &xi),
+                dot_n::<N>(&d.zv[1], &xi),
+                quadratic::<N>(&d.gram, &xi),
+            )
         } else {
-            (dot_n::<4>(&d.zv[0], &xi), dot_n::<4>(&d.zv[1], &xi), quadratic::<4>(&d.gram, &xi))
+            (
+                dot_n::<4>(&d.zv[0], &xi),
+                dot_n::<4>(&d.zv[1], &xi),
+                quadratic::<4>(&d.gram, &xi),
+            )
         };
         let (cos, sin) = d.rotation;
         let mut end = Phase {

@@ -3,64 +3,17 @@
 //! while it steps a `HarmonicSystem`, after a warm-up (the first step sizes
 //! the workspace). The FMUs' own step paths are counted by the conformance
 //! suite.
-#![allow(unsafe_code)]
 
 use ehsa_physics::Params;
 use ehsa_physics::harmonic::{HarmonicSystem, LinearForce, Matrices};
 use ehsa_physics::quarter_car::{Wheel, quarter_car};
 use ehsa_physics::road::Road;
+use fmu_conformance::alloc::{Counting, allocations};
 use nalgebra::DVector;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::f64::consts::PI;
-
-/// Counts the allocations of the threads that switched counting on.
-struct Counting;
-
-thread_local! {
-    static ON: Cell<bool> = const { Cell::new(false) };
-    static COUNT: Cell<usize> = const { Cell::new(0) };
-}
-
-fn note() {
-    // try_with: the allocator also runs while thread-locals are torn down.
-    if ON.try_with(Cell::get).unwrap_or(false) {
-        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc_zeroed(layout) }
-    }
-
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        note();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
 
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
-
-/// The allocations `f` makes on this thread.
-fn allocations(f: impl FnOnce()) -> usize {
-    COUNT.with(|c| c.set(0));
-    ON.with(|on| on.set(true));
-    f();
-    ON.with(|on| on.set(false));
-    COUNT.with(Cell::get)
-}
 
 const SPEED: f64 = 96.0 / 3.6;
 
