@@ -9,9 +9,9 @@ mod common;
 mod floor;
 
 use ballscrew_ehsa::ExportedModel;
-use ballscrew_ehsa::fmi2::*;
 use ballscrew_ehsa::fmi::ffi::fmi2FMUstate;
 use ballscrew_ehsa::fmi::{Causality, Model};
+use ballscrew_ehsa::fmi2::*;
 use common::*;
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use std::hint::black_box;

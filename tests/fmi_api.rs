@@ -7,8 +7,8 @@ mod common;
 
 use ballscrew_ehsa::ExportedModel;
 use ballscrew_ehsa::fmi::Model;
-use ballscrew_ehsa::fmi2::*;
 use ballscrew_ehsa::fmi::ffi::fmi2FMUstate;
+use ballscrew_ehsa::fmi2::*;
 use ballscrew_ehsa::physics::{Params, SineResponse};
 use common::*;
 use std::ptr;

@@ -110,7 +110,8 @@ impl<T: Target> Fmu<T> {
         let log = Box::new(Log::default());
         let functions = callbacks(&log);
         let name = CString::new(name).unwrap();
-        let c = unsafe { (T::API.fmi2Instantiate)(name.as_ptr(), 1, guid::<T>().as_ptr(), ptr::null(), &functions, 0, 0) };
+        let c =
+            unsafe { (T::API.fmi2Instantiate)(name.as_ptr(), 1, guid::<T>().as_ptr(), ptr::null(), &functions, 0, 0) };
         assert!(!c.is_null(), "instantiate failed: {:?}", log.messages());
         Self {
             c,

@@ -30,20 +30,20 @@ pub use roles::Roles;
 pub mod description {
     use crate::Target;
 
-/// The committed modelDescription.xml of a model crate equals the generated
-/// one (`cargo fmu --write-generated` rewrites it), and the table passes the
-/// framework's checks (known units, dependencies on inputs, valid starts).
-pub fn committed_description_is_current<T: Target>() {
-    fmu_framework::check_table::<T::M>().expect("the variable table is exportable");
-    let path = std::path::Path::new(T::MANIFEST_DIR).join("modelDescription/modelDescription.xml");
-    let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    let generated = fmu_framework::xml::model_description::<T::M>().expect("the description renders");
-    assert!(
-        committed == generated,
-        "{} is stale or missing: run `cargo fmu --write-generated`",
-        path.display()
-    );
-}
+    /// The committed modelDescription.xml of a model crate equals the generated
+    /// one (`cargo fmu --write-generated` rewrites it), and the table passes the
+    /// framework's checks (known units, dependencies on inputs, valid starts).
+    pub fn committed_description_is_current<T: Target>() {
+        fmu_framework::check_table::<T::M>().expect("the variable table is exportable");
+        let path = std::path::Path::new(T::MANIFEST_DIR).join("modelDescription/modelDescription.xml");
+        let committed = std::fs::read_to_string(&path).unwrap_or_default();
+        let generated = fmu_framework::xml::model_description::<T::M>().expect("the description renders");
+        assert!(
+            committed == generated,
+            "{} is stale or missing: run `cargo fmu --write-generated`",
+            path.display()
+        );
+    }
 }
 
 /// Defines the whole suite as `#[test]`s for the model of crate `$krate`

@@ -30,17 +30,14 @@ pub struct Roles {
 impl Roles {
     pub fn of<T: Target>() -> Self {
         let table = T::M::variables();
-        let find = |f: &dyn Fn(&fmu_framework::Row<T::M>) -> bool| {
-            table.iter().position(f).map(|i| i as u32)
-        };
+        let find = |f: &dyn Fn(&fmu_framework::Row<T::M>) -> bool| table.iter().position(f).map(|i| i as u32);
         let all = |f: &dyn Fn(&fmu_framework::Row<T::M>) -> bool| -> Vec<u32> {
             (0..table.len() as u32).filter(|&i| f(&table[i as usize])).collect()
         };
         let real = |v: &fmu_framework::Row<T::M>| v.ty() == Type::Real;
-        let parameter = find(&|v| {
-            real(v) && v.causality == Causality::Parameter && v.variability == Variability::Fixed
-        })
-        .expect("the suite needs a fixed Real parameter");
+        let parameter =
+            find(&|v| real(v) && v.causality == Causality::Parameter && v.variability == Variability::Fixed)
+                .expect("the suite needs a fixed Real parameter");
         let input = find(&|v| real(v) && v.causality == Causality::Input).expect("the suite needs a Real input");
         let continuous_input =
             find(&|v| real(v) && v.causality == Causality::Input && v.variability == Variability::Continuous);

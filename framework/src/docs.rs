@@ -37,13 +37,20 @@ pub fn html<M: Model>() -> Result<String, String> {
             escape(v.description)
         );
     }
-    let mut units: Vec<&str> = M::variables().iter().filter(|v| v.ty() == crate::Type::Real).map(|v| v.unit).collect();
+    let mut units: Vec<&str> = M::variables()
+        .iter()
+        .filter(|v| v.ty() == crate::Type::Real)
+        .map(|v| v.unit)
+        .collect();
     units.sort_unstable();
     units.dedup();
     let mut features = vec!["variable communication step size"];
     let interpolation;
     if caps.can_interpolate_inputs {
-        interpolation = format!("input interpolation with derivatives up to order {}", caps.max_input_derivative_order);
+        interpolation = format!(
+            "input interpolation with derivatives up to order {}",
+            caps.max_input_derivative_order
+        );
         features.push(&interpolation);
     }
     let output_derivatives;

@@ -233,7 +233,17 @@ impl<M, T> Variable<M, T> {
             set: Some(field.set),
         };
         let causality = Causality::Parameter;
-        Self::real(name, causality, Variability::Fixed, unit, Some(start), validity, access, tag, description)
+        Self::real(
+            name,
+            causality,
+            Variability::Fixed,
+            unit,
+            Some(start),
+            validity,
+            access,
+            tag,
+            description,
+        )
     }
 
     pub const fn input(
@@ -250,7 +260,17 @@ impl<M, T> Variable<M, T> {
             get: field.get,
             set: Some(field.set),
         };
-        Self::real(name, Causality::Input, variability, unit, Some(start), validity, access, tag, description)
+        Self::real(
+            name,
+            Causality::Input,
+            variability,
+            unit,
+            Some(start),
+            validity,
+            access,
+            tag,
+            description,
+        )
     }
 
     /// An output; `depends_on` names the inputs it depends on directly.
@@ -264,7 +284,17 @@ impl<M, T> Variable<M, T> {
         description: &'static str,
     ) -> Self {
         let access = Access::Real { get, set: None };
-        let mut v = Self::real(name, Causality::Output, variability, unit, None, Validity::Finite, access, tag, description);
+        let mut v = Self::real(
+            name,
+            Causality::Output,
+            variability,
+            unit,
+            None,
+            Validity::Finite,
+            access,
+            tag,
+            description,
+        );
         v.depends_on = depends_on;
         v
     }
@@ -278,7 +308,17 @@ impl<M, T> Variable<M, T> {
     ) -> Self {
         let access = Access::Real { get, set: None };
         let (causality, variability) = (Causality::CalculatedParameter, Variability::Fixed);
-        Self::real(name, causality, variability, unit, None, Validity::Finite, access, tag, description)
+        Self::real(
+            name,
+            causality,
+            variability,
+            unit,
+            None,
+            Validity::Finite,
+            access,
+            tag,
+            description,
+        )
     }
 
     /// A fixed Integer parameter in `[min, max]`.

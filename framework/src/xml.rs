@@ -104,7 +104,16 @@ struct BaseUnit {
 impl From<[i32; 8]> for BaseUnit {
     fn from([kg, m, s, a, k, mol, cd, rad]: [i32; 8]) -> Self {
         const _: () = assert!(BASE_UNITS.len() == 8);
-        Self { kg, m, s, a, k, mol, cd, rad }
+        Self {
+            kg,
+            m,
+            s,
+            a,
+            k,
+            mol,
+            cd,
+            rad,
+        }
     }
 }
 

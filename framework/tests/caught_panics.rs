@@ -20,7 +20,16 @@ struct Panicky {
 }
 
 static VARIABLES: [Row<Panicky>; 2] = [
-    Variable::input("x", Continuous, "1", 0.0, Finite, field!(x), (), "1 makes the next step panic"),
+    Variable::input(
+        "x",
+        Continuous,
+        "1",
+        0.0,
+        Finite,
+        field!(x),
+        (),
+        "1 makes the next step panic",
+    ),
     Variable::output("time", Continuous, "s", |p| p.time, (), &[], "Time"),
 ];
 
@@ -105,7 +114,9 @@ fn provoke() {
     }
     let messages = MESSAGES.lock().unwrap();
     assert!(
-        messages.iter().any(|m| m.contains("fmi2DoStep: internal error: boom at t = 0")),
+        messages
+            .iter()
+            .any(|m| m.contains("fmi2DoStep: internal error: boom at t = 0")),
         "{messages:?}"
     );
 }
@@ -117,7 +128,12 @@ fn a_caught_panic_is_logged_and_prints_nothing() {
         return;
     }
     let child = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "a_caught_panic_is_logged_and_prints_nothing", "--nocapture", "--test-threads=1"])
+        .args([
+            "--exact",
+            "a_caught_panic_is_logged_and_prints_nothing",
+            "--nocapture",
+            "--test-threads=1",
+        ])
         .env("CAUGHT_PANICS_CHILD", "1")
         .env("RUST_BACKTRACE", "1")
         .output()
@@ -128,5 +144,8 @@ fn a_caught_panic_is_logged_and_prints_nothing() {
     assert!(stdout.contains("1 passed"), "{stdout}");
     // libtest writes its report to stdout; stderr is the FMU's alone.
     assert!(stderr.is_empty(), "the caught panic printed on stderr:\n{stderr}");
-    assert!(!stdout.contains("boom"), "the caught panic printed on stdout:\n{stdout}");
+    assert!(
+        !stdout.contains("boom"),
+        "the caught panic printed on stdout:\n{stdout}"
+    );
 }

@@ -48,7 +48,9 @@ pub fn fmu_crates(cargo: &str, root: &Path) -> Result<Vec<FmuCrate>, String> {
         serde_json::from_slice(&output.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
     let mut found = Vec::new();
     for package in metadata["packages"].as_array().into_iter().flatten() {
-        let Some(fmu) = package["metadata"].get("fmu") else { continue };
+        let Some(fmu) = package["metadata"].get("fmu") else {
+            continue;
+        };
         let manifest = PathBuf::from(package["manifest_path"].as_str().unwrap_or_default());
         found.push(FmuCrate {
             package: package["name"].as_str().unwrap_or_default().to_owned(),
@@ -69,7 +71,12 @@ pub fn fmu_crates(cargo: &str, root: &Path) -> Result<Vec<FmuCrate>, String> {
 /// second call with nothing changed does nothing) and returns each library.
 pub fn build(cargo: &str, root: &Path, crates: &[FmuCrate]) -> Result<Vec<PathBuf>, String> {
     let mut command = Command::new(cargo);
-    command.args(["build", "--release", "--lib", "--message-format=json-render-diagnostics"]);
+    command.args([
+        "build",
+        "--release",
+        "--lib",
+        "--message-format=json-render-diagnostics",
+    ]);
     for c in crates {
         command.args(["-p", &c.package]);
     }
@@ -118,7 +125,12 @@ pub fn model_identifier(description: &str) -> Result<&str, String> {
 }
 
 /// Writes the `.fmu` (a zip) for the library at `library` with its description.
-pub fn package(identifier: &str, description: &fmu_framework::ffi::Described, library: &Path, fmu: &Path) -> std::io::Result<()> {
+pub fn package(
+    identifier: &str,
+    description: &fmu_framework::ffi::Described,
+    library: &Path,
+    fmu: &Path,
+) -> std::io::Result<()> {
     let (folder, _, suffix) = platform();
     let binary = fs::read(library)?;
     if let Some(parent) = fmu.parent() {
@@ -129,9 +141,17 @@ pub fn package(identifier: &str, description: &fmu_framework::ffi::Described, li
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
     let entries: [(String, &[u8], u32); 3] = [
-        ("modelDescription.xml".into(), description.model_description.as_bytes(), 0o644),
+        (
+            "modelDescription.xml".into(),
+            description.model_description.as_bytes(),
+            0o644,
+        ),
         (format!("binaries/{folder}/{identifier}.{suffix}"), &binary, 0o755),
-        ("documentation/index.html".into(), description.documentation.as_bytes(), 0o644),
+        (
+            "documentation/index.html".into(),
+            description.documentation.as_bytes(),
+            0o644,
+        ),
     ];
     for (name, data, mode) in entries {
         zip.start_file(name, file.unix_permissions(mode))

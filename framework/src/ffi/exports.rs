@@ -8,31 +8,71 @@ use super::*;
 
 pub type fmi2GetTypesPlatformTYPE = unsafe extern "C" fn() -> *const c_char;
 pub type fmi2GetVersionTYPE = unsafe extern "C" fn() -> *const c_char;
-pub type fmi2SetDebugLoggingTYPE = unsafe extern "C" fn(fmi2Component, fmi2Boolean, size_t, *const fmi2String) -> fmi2Status;
-pub type fmi2InstantiateTYPE = unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
+pub type fmi2SetDebugLoggingTYPE =
+    unsafe extern "C" fn(fmi2Component, fmi2Boolean, size_t, *const fmi2String) -> fmi2Status;
+pub type fmi2InstantiateTYPE = unsafe extern "C" fn(
+    fmi2String,
+    fmi2Type,
+    fmi2String,
+    fmi2String,
+    *const fmi2CallbackFunctions,
+    fmi2Boolean,
+    fmi2Boolean,
+) -> fmi2Component;
 pub type fmi2FreeInstanceTYPE = unsafe extern "C" fn(fmi2Component);
-pub type fmi2SetupExperimentTYPE = unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
+pub type fmi2SetupExperimentTYPE =
+    unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
 pub type fmi2EnterInitializationModeTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2ExitInitializationModeTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2TerminateTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2ResetTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
-pub type fmi2GetRealTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2Real) -> fmi2Status;
-pub type fmi2GetIntegerTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2Integer) -> fmi2Status;
-pub type fmi2GetBooleanTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2Boolean) -> fmi2Status;
-pub type fmi2GetStringTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2String) -> fmi2Status;
-pub type fmi2SetRealTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Real) -> fmi2Status;
-pub type fmi2SetIntegerTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Integer) -> fmi2Status;
-pub type fmi2SetBooleanTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Boolean) -> fmi2Status;
-pub type fmi2SetStringTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2String) -> fmi2Status;
+pub type fmi2GetRealTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2Real) -> fmi2Status;
+pub type fmi2GetIntegerTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2Integer) -> fmi2Status;
+pub type fmi2GetBooleanTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2Boolean) -> fmi2Status;
+pub type fmi2GetStringTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *mut fmi2String) -> fmi2Status;
+pub type fmi2SetRealTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Real) -> fmi2Status;
+pub type fmi2SetIntegerTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Integer) -> fmi2Status;
+pub type fmi2SetBooleanTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Boolean) -> fmi2Status;
+pub type fmi2SetStringTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2String) -> fmi2Status;
 pub type fmi2GetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
 pub type fmi2SetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
 pub type fmi2FreeFMUstateTYPE = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
 pub type fmi2SerializedFMUstateSizeTYPE = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut size_t) -> fmi2Status;
-pub type fmi2SerializeFMUstateTYPE = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, size_t) -> fmi2Status;
-pub type fmi2DeSerializeFMUstateTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2Byte, size_t, *mut fmi2FMUstate) -> fmi2Status;
-pub type fmi2GetDirectionalDerivativeTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2ValueReference, size_t, *const fmi2Real, *mut fmi2Real) -> fmi2Status;
-pub type fmi2SetRealInputDerivativesTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Integer, *const fmi2Real) -> fmi2Status;
-pub type fmi2GetRealOutputDerivativesTYPE = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, size_t, *const fmi2Integer, *mut fmi2Real) -> fmi2Status;
+pub type fmi2SerializeFMUstateTYPE =
+    unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, size_t) -> fmi2Status;
+pub type fmi2DeSerializeFMUstateTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2Byte, size_t, *mut fmi2FMUstate) -> fmi2Status;
+pub type fmi2GetDirectionalDerivativeTYPE = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    size_t,
+    *const fmi2ValueReference,
+    size_t,
+    *const fmi2Real,
+    *mut fmi2Real,
+) -> fmi2Status;
+pub type fmi2SetRealInputDerivativesTYPE = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    size_t,
+    *const fmi2Integer,
+    *const fmi2Real,
+) -> fmi2Status;
+pub type fmi2GetRealOutputDerivativesTYPE = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    size_t,
+    *const fmi2Integer,
+    *mut fmi2Real,
+) -> fmi2Status;
 pub type fmi2DoStepTYPE = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 pub type fmi2CancelStepTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2GetStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
@@ -114,11 +154,7 @@ macro_rules! export_fmi2 {
             /// Not part of FMI: the generated files of this FMU, read from the
             /// built binary by `cargo fmu` (see [`describe`]).
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmu_framework_describe(
-                what: c_int,
-                buffer: *mut c_char,
-                size: size_t,
-            ) -> size_t {
+            pub unsafe extern "C" fn fmu_framework_describe(what: c_int, buffer: *mut c_char, size: size_t) -> size_t {
                 // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { describe::<M>(what, buffer, size) }
             }
@@ -223,7 +259,16 @@ macro_rules! export_fmi2 {
                 stopTime: fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
-                unsafe { setup_experiment::<M>(c, toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime) }
+                unsafe {
+                    setup_experiment::<M>(
+                        c,
+                        toleranceDefined,
+                        tolerance,
+                        startTime,
+                        stopTimeDefined,
+                        stopTime,
+                    )
+                }
             }
 
             #[unsafe(no_mangle)]
@@ -399,7 +444,9 @@ macro_rules! export_fmi2 {
                 dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
-                unsafe { get_directional_derivative::<M>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown) }
+                unsafe {
+                    get_directional_derivative::<M>(c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown)
+                }
             }
 
             #[unsafe(no_mangle)]
@@ -451,13 +498,21 @@ macro_rules! export_fmi2 {
             }
 
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Status,
+            ) -> fmi2Status {
                 // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_status::<M, _>(c, Call::GetStatus, s, value, |i, k| i.status(k).map(status)) }
             }
 
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
                 // SAFETY: the importer's arguments, passed on as they are; the generic layer checks them.
                 unsafe { get_status::<M, _>(c, Call::GetRealStatus, s, value, |i, k| i.real_status(k)) }
             }

@@ -26,12 +26,12 @@ pub mod prelude {
 use super::instance::{Call, Failure, Instance, Snapshot, StatusKind};
 use super::xml::{self, Guid};
 use super::{Model, Status};
-use std::cell::Cell;
-use std::sync::{Once, OnceLock};
 use libc::{c_char, c_double, c_int, c_uint, c_void, size_t};
+use std::cell::Cell;
 use std::ffi::{CStr, CString};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
+use std::sync::{Once, OnceLock};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -260,11 +260,17 @@ pub unsafe fn instantiate<M: Model>(
             Ok(expected) => *expected,
             Err(()) => {
                 let why = xml::guid::<M>().err().unwrap_or_default();
-                log(Status::Error, "logStatusError", &format!("fmi2Instantiate: the model cannot be exported: {why}"));
+                log(
+                    Status::Error,
+                    "logStatusError",
+                    &format!("fmi2Instantiate: the model cannot be exported: {why}"),
+                );
                 return ptr::null_mut();
             }
         };
-        if let Err(message) = Instance::<M>::check_instantiation(&name, fmu_type, &guid, &expected, resources.as_deref()) {
+        if let Err(message) =
+            Instance::<M>::check_instantiation(&name, fmu_type, &guid, &expected, resources.as_deref())
+        {
             log(Status::Error, "logStatusError", &message);
             return ptr::null_mut();
         }
@@ -776,7 +782,10 @@ pub fn describe_library(path: &std::path::Path) -> Result<Described, String> {
     // SAFETY: a live handle; the name is a C string.
     let symbol = unsafe { libc::dlsym(handle, c"fmu_framework_describe".as_ptr()) };
     let result = if symbol.is_null() {
-        Err(format!("{} has no fmu_framework_describe: not an FMU of this framework", path.display()))
+        Err(format!(
+            "{} has no fmu_framework_describe: not an FMU of this framework",
+            path.display()
+        ))
     } else {
         // SAFETY: the symbol is the function the export macro defines, of this type.
         let describe = unsafe { std::mem::transmute::<*mut c_void, Describe>(symbol) };

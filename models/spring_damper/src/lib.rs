@@ -44,7 +44,15 @@ pub static VARIABLES: [Row<SpringDamper>; 10] = {
             (),
             "Force on the mass, held over each step",
         ),
-        Variable::output("x", Continuous, "m", |s| s.x, (), &[], "Displacement from the spring's rest length"),
+        Variable::output(
+            "x",
+            Continuous,
+            "m",
+            |s| s.x,
+            (),
+            &[],
+            "Displacement from the spring's rest length",
+        ),
         Variable::output("v", Continuous, "m/s", |s| s.v, (), &[], "Velocity"),
         Variable::output(
             "a",
@@ -178,7 +186,11 @@ impl Model for SpringDamper {
     }
 
     fn check_state(&self) -> Result<(), String> {
-        if [self.x, self.v, self.time, self.start_time].iter().all(|x| x.is_finite()) && self.time >= self.start_time {
+        if [self.x, self.v, self.time, self.start_time]
+            .iter()
+            .all(|x| x.is_finite())
+            && self.time >= self.start_time
+        {
             Ok(())
         } else {
             Err("the state holds a non-finite number or a time before its start".into())
@@ -223,13 +235,20 @@ mod tests {
         // Over-, critically and under-damped: one 0.5-s step equals 5000
         // steps of 0.1 ms, and the force's static deflection is approached.
         for c in [0.4, 20.0, 50.0] {
-            let mut long = SpringDamper { c, force: 3.0, ..SpringDamper::DEFAULT };
+            let mut long = SpringDamper {
+                c,
+                force: 3.0,
+                ..SpringDamper::DEFAULT
+            };
             let mut short = long.clone();
             long.do_step(0.0, 0.5);
             for i in 0..5000 {
                 short.do_step(i as f64 * 1e-4, 1e-4);
             }
-            assert!((long.x - short.x).abs() < 1e-12 && (long.v - short.v).abs() < 1e-11, "c = {c}");
+            assert!(
+                (long.x - short.x).abs() < 1e-12 && (long.v - short.v).abs() < 1e-11,
+                "c = {c}"
+            );
         }
     }
 }

@@ -3,8 +3,8 @@
 //! dlopens its binary: the headline case (0-20 s at 1 ms), every output
 //! against the physics core stepped alongside, to 1e-12 of its range.
 
-use ballscrew_ehsa::{Slot, VARIABLES};
 use ballscrew_ehsa::physics::{Harvester, Inputs, Params};
+use ballscrew_ehsa::{Slot, VARIABLES};
 use fmu_runner::{Fmu, FmuInstance, fmi2Type};
 use std::path::Path;
 
