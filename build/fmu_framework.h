@@ -11,6 +11,11 @@ typedef const char *(*rs_fmi2GetTypesPlatformTYPE)(void);
 
 typedef const char *(*rs_fmi2GetVersionTYPE)(void);
 
+typedef fmi2Status (*rs_fmi2SetDebugLoggingTYPE)(fmi2Component,
+                                                 fmi2Boolean,
+                                                 size_t,
+                                                 const fmi2String*);
+
 typedef fmi2Component (*rs_fmi2InstantiateTYPE)(fmi2String,
                                                 fmi2Type,
                                                 fmi2String,
@@ -21,6 +26,13 @@ typedef fmi2Component (*rs_fmi2InstantiateTYPE)(fmi2String,
 
 typedef void (*rs_fmi2FreeInstanceTYPE)(fmi2Component);
 
+typedef fmi2Status (*rs_fmi2SetupExperimentTYPE)(fmi2Component,
+                                                 fmi2Boolean,
+                                                 fmi2Real,
+                                                 fmi2Real,
+                                                 fmi2Boolean,
+                                                 fmi2Real);
+
 typedef fmi2Status (*rs_fmi2EnterInitializationModeTYPE)(fmi2Component);
 
 typedef fmi2Status (*rs_fmi2ExitInitializationModeTYPE)(fmi2Component);
@@ -29,6 +41,43 @@ typedef fmi2Status (*rs_fmi2TerminateTYPE)(fmi2Component);
 
 typedef fmi2Status (*rs_fmi2ResetTYPE)(fmi2Component);
 
+typedef fmi2Status (*rs_fmi2GetRealTYPE)(fmi2Component, const fmi2ValueReference*, size_t, fmi2Real*);
+
+typedef fmi2Status (*rs_fmi2GetIntegerTYPE)(fmi2Component,
+                                            const fmi2ValueReference*,
+                                            size_t,
+                                            fmi2Integer*);
+
+typedef fmi2Status (*rs_fmi2GetBooleanTYPE)(fmi2Component,
+                                            const fmi2ValueReference*,
+                                            size_t,
+                                            fmi2Boolean*);
+
+typedef fmi2Status (*rs_fmi2GetStringTYPE)(fmi2Component,
+                                           const fmi2ValueReference*,
+                                           size_t,
+                                           fmi2String*);
+
+typedef fmi2Status (*rs_fmi2SetRealTYPE)(fmi2Component,
+                                         const fmi2ValueReference*,
+                                         size_t,
+                                         const fmi2Real*);
+
+typedef fmi2Status (*rs_fmi2SetIntegerTYPE)(fmi2Component,
+                                            const fmi2ValueReference*,
+                                            size_t,
+                                            const fmi2Integer*);
+
+typedef fmi2Status (*rs_fmi2SetBooleanTYPE)(fmi2Component,
+                                            const fmi2ValueReference*,
+                                            size_t,
+                                            const fmi2Boolean*);
+
+typedef fmi2Status (*rs_fmi2SetStringTYPE)(fmi2Component,
+                                           const fmi2ValueReference*,
+                                           size_t,
+                                           const fmi2String*);
+
 typedef fmi2Status (*rs_fmi2GetFMUstateTYPE)(fmi2Component, fmi2FMUstate*);
 
 typedef fmi2Status (*rs_fmi2SetFMUstateTYPE)(fmi2Component, fmi2FMUstate);
@@ -36,6 +85,13 @@ typedef fmi2Status (*rs_fmi2SetFMUstateTYPE)(fmi2Component, fmi2FMUstate);
 typedef fmi2Status (*rs_fmi2FreeFMUstateTYPE)(fmi2Component, fmi2FMUstate*);
 
 typedef fmi2Status (*rs_fmi2SerializedFMUstateSizeTYPE)(fmi2Component, fmi2FMUstate, size_t*);
+
+typedef fmi2Status (*rs_fmi2SerializeFMUstateTYPE)(fmi2Component, fmi2FMUstate, fmi2Byte*, size_t);
+
+typedef fmi2Status (*rs_fmi2DeSerializeFMUstateTYPE)(fmi2Component,
+                                                     const fmi2Byte*,
+                                                     size_t,
+                                                     fmi2FMUstate*);
 
 typedef fmi2Status (*rs_fmi2GetDirectionalDerivativeTYPE)(fmi2Component,
                                                           const fmi2ValueReference*,

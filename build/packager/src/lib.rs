@@ -173,8 +173,9 @@ pub fn header(root: &Path) -> String {
     let function_types: Vec<String> = exports
         .lines()
         .filter_map(|l| l.strip_prefix("pub type "))
-        .filter_map(|l| l.split_once(" = "))
-        .map(|(name, _)| name.to_owned())
+        .filter_map(|l| l.split([' ', '=']).next())
+        .filter(|name| !name.is_empty())
+        .map(str::to_owned)
         .collect();
     let config = cbindgen::Config {
         language: cbindgen::Language::C,
