@@ -13,13 +13,16 @@
 # only on failure. Without valgrind ($VALGRIND, default valgrind) it fails,
 # unless VALGRIND_OPTIONAL=1.
 #
-# Timing (2 cores, shared): under valgrind a cycle costs ~0.5 s per FMU, as
-# the code is translated again after each unload: 3 FMUs take 3.6 s plus
-# 1.45 s per cycle. The default of 80 cycles makes phase (b) ~2 min and the
-# whole script ~2 min with the binary built (~3 min if it is built first,
-# ~1 min). Phase (a) takes ~2 s.
+# Timing (2 cores, shared): under valgrind a cycle costs 0.4-0.65 s per FMU
+# (SpringDamper-BallScrewEHSA), as the code is translated again after each
+# unload: 3 FMUs take 3.6 s plus ~1.45 s per cycle. The default of 80 cycles
+# makes phase (b) ~2 min: the whole script took 126 s with the binary already
+# built, and takes ~3 min when the release build (~50 s) comes first. Phase
+# (a) takes ~3 s.
 #
-# The full run under valgrind, 1000 cycles per FMU (~25 min):
+# The full run under valgrind, 1000 cycles per FMU: measured 1415 s (23.6 min)
+# for the three FMUs, 0 bytes lost, 0 errors. valgrind keeps translations of
+# the unloaded code, so its RSS reached 2.0 GB.
 #
 #   VALGRIND_CYCLES=1000 build/valgrind_cycles.sh
 set -euo pipefail

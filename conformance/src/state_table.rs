@@ -405,7 +405,7 @@ pub fn free_instance_in_every_reachable_state<T: Target>() {
         assert!(allowed("fmi2FreeInstance", state));
         let fmu = Fmu::<T>::driven_to(state);
         // With FMU states still held: fmi2FreeInstance frees them too (the
-        // leak check in examples/leak_cycles.rs runs this under valgrind).
+        // load/unload cycles of build/valgrind_cycles.sh do this under valgrind).
         let _held = [fmu.state(), fmu.state()];
         drop(fmu); // fmi2FreeInstance
     }
