@@ -29,12 +29,12 @@ seconds="${FUZZ_SECONDS:-15}"
 
 # The regression folder of a target: its crate's modelIdentifier.
 model_of() {
-    case "$1" in
-        ballscrew_ehsa) echo BallScrewEHSA ;;
-        quarter_car_road) echo QuarterCarRoad ;;
-        spring_damper) echo SpringDamper ;;
-        *) return 1 ;;
-    esac
+    # The target's model identifier, from its crate's committed description
+    # (the root crate is BallScrewEHSA's; the others live under models/).
+    local description="../models/$1/modelDescription/modelDescription.xml"
+    [ "$1" = ballscrew_ehsa ] && description="../modelDescription/modelDescription.xml"
+    [ -f "$description" ] || return 1
+    sed -n 's/.*modelIdentifier="\([^"]*\)".*/\1/p' "$description" | head -n 1
 }
 
 if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
