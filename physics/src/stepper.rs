@@ -23,6 +23,14 @@ pub const MAX_INPUT_DERIVATIVE_ORDER: usize = 2;
 /// Input derivatives `[first, second]` per input.
 pub type InputRates = Inputs<[f64; MAX_INPUT_DERIVATIVE_ORDER]>;
 
+/// No input derivatives: inputs held over the step.
+const NO_RATES: InputRates = Inputs {
+    r_load: [0.0; 2],
+    y_base: [0.0; 2],
+    v_base: [0.0; 2],
+    a_base: [0.0; 2],
+};
+
 /// The `M` of the augmented system, exposed for tests and studies.
 pub fn augmented_matrix(p: &Params, r_load: f64) -> SMatrix<f64, 7, 7> {
     let m_eq = p.equivalent_mass();
@@ -222,12 +230,7 @@ impl Harvester {
             v: params.v0,
             params,
             inputs,
-            input_rates: InputRates {
-                r_load: [0.0; 2],
-                y_base: [0.0; 2],
-                v_base: [0.0; 2],
-                a_base: [0.0; 2],
-            },
+            input_rates: NO_RATES,
             time: start_time,
             start_time,
             e_load: 0.0,
@@ -238,8 +241,6 @@ impl Harvester {
         }
     }
 
-    /// Restarts the run at `start_time` from the initial conditions, keeping
-    /// parameters, inputs and the input derivatives set for the first step.
     pub fn params(&self) -> &Params {
         &self.params
     }
@@ -254,6 +255,8 @@ impl Harvester {
         self.restart(self.start_time);
     }
 
+    /// Restarts the run at `start_time` from the initial conditions, keeping
+    /// parameters, inputs and the input derivatives set for the first step.
     pub fn restart(&mut self, start_time: f64) {
         *self = Self {
             cache: self.cache.take(),
@@ -376,12 +379,7 @@ impl Harvester {
             advance(&mut self.inputs.y_base, self.input_rates.y_base);
             advance(&mut self.inputs.v_base, self.input_rates.v_base);
             advance(&mut self.inputs.a_base, self.input_rates.a_base);
-            self.input_rates = InputRates {
-                r_load: [0.0; 2],
-                y_base: [0.0; 2],
-                v_base: [0.0; 2],
-                a_base: [0.0; 2],
-            };
+            self.input_rates = NO_RATES;
         }
         self.time += h;
     }
