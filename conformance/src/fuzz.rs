@@ -26,12 +26,10 @@
 //! are the function's input, without that byte.
 
 use crate::Target;
-use crate::importer::{DISCARD, ERROR, Log, OK, WARNING, callbacks};
+use crate::importer::{DISCARD, ERROR, Log, OK, WARNING, callbacks, fmi_state_offset, guid};
 use fmu_framework::ffi::{fmi2Boolean, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String};
 use fmu_framework::{Causality, Model, Type, Variability, capabilities};
-use std::any::TypeId;
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::ffi::{CStr, CString, c_char};
 use std::marker::PhantomData;
 use std::path::Path;
@@ -274,31 +272,6 @@ impl<'a, T: Target> Reader<'a, T> {
     }
 }
 
-/// The model's GUID as the importer passes it: `fmu_framework::xml::guid`,
-/// which renders the whole description, computed once per model and thread.
-fn guid<T: Target>() -> CString {
-    thread_local! {
-        static GUIDS: RefCell<HashMap<TypeId, CString>> = RefCell::new(HashMap::new());
-    }
-    GUIDS.with(|guids| {
-        guids
-            .borrow_mut()
-            .entry(TypeId::of::<T>())
-            .or_insert_with(|| {
-                let guid = fmu_framework::xml::guid::<T::M>().expect("the model's table is exportable");
-                CString::new(guid.as_str()).expect("no NUL")
-            })
-            .clone()
-    })
-}
-
-/// Where a serialized FMU state holds its FMI state: the state machine's enum
-/// index (one byte), right after the header's GUID (as
-/// [`crate::importer::fmi_state_offset`], with the GUID computed once).
-fn fmi_state_offset<T: Target>(serialized: &[u8]) -> usize {
-    crate::importer::fmi_state_offset_after(serialized, guid::<T>().as_bytes())
-}
-
 /// Whether `status` is one `name` may return: fmi2OK or fmi2Error, and from
 /// fmi2DoStep also fmi2Warning and fmi2Discard (a model's step may say so).
 fn check_status(name: &str, status: fmi2Status) {
@@ -377,7 +350,7 @@ impl<T: Target> Slave<T> {
 
     /// Every value of the instance, independent of its FMI state: its FMU
     /// state serialized, without the byte that holds the FMI state (see
-    /// [`fmi_state_offset`]). None where fmi2GetFMUstate is not allowed.
+    /// [`fmi_state_offset`](crate::importer::fmi_state_offset)). None where fmi2GetFMUstate is not allowed.
     fn values(&self) -> Option<Vec<u8>> {
         let api = T::API;
         let mut s: fmi2FMUstate = ptr::null_mut();

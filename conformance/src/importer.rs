@@ -2,7 +2,9 @@
 
 use fmu_framework::Model;
 use fmu_framework::ffi::*;
+use std::any::TypeId;
 use std::cell::RefCell;
+use std::collections::HashMap;
 use std::ffi::{CStr, CString, c_void};
 use std::marker::PhantomData;
 use std::ptr;
@@ -87,9 +89,22 @@ pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
 }
 
 /// The model's GUID as the importer passes it.
+/// `fmu_framework::xml::guid` renders the whole description, so it is
+/// computed once per model and thread (the fuzzer instantiates constantly).
 pub fn guid<T: Target>() -> CString {
-    let guid = fmu_framework::xml::guid::<T::M>().expect("the model's table is exportable");
-    CString::new(guid.as_str()).expect("no NUL")
+    thread_local! {
+        static GUIDS: RefCell<HashMap<TypeId, CString>> = RefCell::new(HashMap::new());
+    }
+    GUIDS.with(|guids| {
+        guids
+            .borrow_mut()
+            .entry(TypeId::of::<T>())
+            .or_insert_with(|| {
+                let guid = fmu_framework::xml::guid::<T::M>().expect("the model's table is exportable");
+                CString::new(guid.as_str()).expect("no NUL")
+            })
+            .clone()
+    })
 }
 
 /// One instance of `T`'s FMU.

@@ -130,6 +130,15 @@ pub struct Field<M: 'static> {
     pub set: fn(&mut M, f64),
 }
 
+impl<M> Field<M> {
+    const fn access(self) -> Access<M> {
+        Access::Real {
+            get: self.get,
+            set: Some(self.set),
+        }
+    }
+}
+
 /// A settable Integer.
 pub struct IntegerField<M: 'static> {
     pub get: fn(&M) -> i32,
@@ -228,10 +237,7 @@ impl<M, T> Variable<M, T> {
         tag: T,
         description: &'static str,
     ) -> Self {
-        let access = Access::Real {
-            get: field.get,
-            set: Some(field.set),
-        };
+        let access = field.access();
         let causality = Causality::Parameter;
         Self::real(
             name,
@@ -256,10 +262,7 @@ impl<M, T> Variable<M, T> {
         tag: T,
         description: &'static str,
     ) -> Self {
-        let access = Access::Real {
-            get: field.get,
-            set: Some(field.set),
-        };
+        let access = field.access();
         Self::real(
             name,
             Causality::Input,

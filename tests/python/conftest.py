@@ -21,7 +21,7 @@ def fmu_path():
     if not FMU_PATH.is_file():
         pytest.fail(
             f"{FMU_PATH} is missing: run cargo fmu first "
-            "(cd /work/main && source build/venv.sh && cargo fmu)",
+            "(source build/venv.sh && cargo fmu, from the repository root)",
             pytrace=False,
         )
     return str(FMU_PATH)
