@@ -127,7 +127,18 @@ fn a_caught_panic_is_logged_and_prints_nothing() {
         provoke();
         return;
     }
-    let child = std::process::Command::new(std::env::current_exe().unwrap())
+    // Under an emulator without binfmt_misc (build/cross/qemu.sh, cargo's
+    // runner of the aarch64 tests), the child starts through the runner too.
+    let exe = std::env::current_exe().unwrap();
+    let mut command = match std::env::var_os("FMU_TEST_RUNNER") {
+        Some(runner) => {
+            let mut command = std::process::Command::new(runner);
+            command.arg(&exe);
+            command
+        }
+        None => std::process::Command::new(&exe),
+    };
+    let child = command
         .args([
             "--exact",
             "a_caught_panic_is_logged_and_prints_nothing",

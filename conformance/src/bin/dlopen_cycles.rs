@@ -48,6 +48,11 @@
 //! both are printed but not enforced: valgrind replaces malloc and its RSS
 //! holds its translations. Its own leak check (`--leak-check=full`) applies
 //! there; build/valgrind_cycles.sh runs both.
+//!
+//! It measures glibc's malloc, `dlopen` and /proc: a program for Linux with
+//! glibc. Built for another target (the cross-built test suites of
+//! build/cross/test.sh build every binary of this crate) it only says so.
+#![cfg_attr(not(all(target_os = "linux", target_env = "gnu")), allow(dead_code, unused_imports))]
 
 use std::ffi::{CStr, CString};
 use std::fs;
@@ -81,6 +86,13 @@ const STEP: f64 = 1e-3;
 /// The tunable that keeps freed chunks out of malloc's per-thread cache.
 const NO_TCACHE: &str = "glibc.malloc.tcache_count=0";
 
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn main() -> ExitCode {
+    eprintln!("dlopen_cycles: Linux with glibc only (dlopen, mallinfo2, /proc)");
+    ExitCode::FAILURE
+}
+
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn main() -> ExitCode {
     let tunables = std::env::var("GLIBC_TUNABLES").unwrap_or_default();
     if !ffi::under_valgrind() && !tunables.split(':').any(|t| t == NO_TCACHE) {
@@ -307,6 +319,7 @@ fn plan(dir: &Path, description: &Description) -> Result<Plan, String> {
     })
 }
 
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn check(fmu: &Path, cycles: usize, report_only: bool) -> Result<Growth, String> {
     let (dir, description) = unpack(fmu)?;
     let plan = plan(&dir.0, &description)?;
@@ -402,6 +415,7 @@ fn check(fmu: &Path, cycles: usize, report_only: bool) -> Result<Growth, String>
 }
 
 /// One load/use/unload cycle; `k` picks the ending.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn cycle(plan: &Plan, k: usize) -> Result<(), String> {
     use ffi::{ERROR, OK};
     let library = ffi::Library::open(&plan.binary)?;
@@ -502,6 +516,7 @@ fn vm_rss_kb() -> i64 {
 }
 
 /// The importer's side of the C API: every `unsafe` of this program.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 mod ffi {
     use super::CStr;
     use fmu_framework::ffi::*;
