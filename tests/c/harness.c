@@ -182,6 +182,14 @@ static fmi2Status run(fmi2Component c, int from, int to) {
     return fmi2OK;
 }
 
+/* "<label>_bits <the 64 bits of x in hex>": how build/cross/test.sh compares
+ * the platforms' results, bit for bit, without any printf's rounding. */
+static void print_bits(const char *label, fmi2Real x) {
+    unsigned long long bits;
+    memcpy(&bits, &x, sizeof bits);
+    printf("%s_bits %08lx%08lx\n", label, (unsigned long)(bits >> 32), (unsigned long)(bits & 0xffffffffUL));
+}
+
 static fmi2Real get_real(fmi2Component c, fmi2ValueReference vr) {
     fmi2Real value = -12345.0;
     fmi2Status s = fmi2GetReal(c, &vr, 1, &value);
@@ -265,6 +273,7 @@ int main(int argc, char **argv) {
     run(a, HALF, STEPS_20S);
     p_avg = get_real(a, vr_p_avg);
     printf("P_avg %.10f\n", p_avg);
+    print_bits("P_avg", p_avg);
     CHECK(fmu_time(a) > 19.999 && fmu_time(a) < 20.001, "time after 20000 steps: %.17g", fmu_time(a));
 
     /* Back to 10 s and on again: bit-identical. */
