@@ -67,16 +67,45 @@ pub fn fmu_crates(cargo: &str, root: &Path) -> Result<Vec<FmuCrate>, String> {
     Ok(found)
 }
 
-/// Builds the release `cdylib`s of `crates` in one cargo call (so that a
-/// second call with nothing changed does nothing) and returns each library.
+pub mod binary;
+pub mod platform;
+
+use platform::{CrossCargo, Target};
+
+/// Builds the release `cdylib`s of `crates` for this machine in one cargo
+/// call (so that a second call with nothing changed does nothing) and
+/// returns each library.
 pub fn build(cargo: &str, root: &Path, crates: &[FmuCrate]) -> Result<Vec<PathBuf>, String> {
     let mut command = Command::new(cargo);
-    command.args([
-        "build",
-        "--release",
-        "--lib",
-        "--message-format=json-render-diagnostics",
-    ]);
+    command.arg("build");
+    let built = run_build(command, root, crates, &[platform::host()?.targets[0]])?;
+    Ok(built.into_iter().next().unwrap_or_default())
+}
+
+/// Builds the release `cdylib`s of `crates` for `targets` in one call of
+/// the cross cargo `cross` and returns each target's libraries, in the
+/// order of `crates`.
+pub fn build_cross(
+    cross: &CrossCargo,
+    root: &Path,
+    crates: &[FmuCrate],
+    targets: &[&Target],
+) -> Result<Vec<Vec<PathBuf>>, String> {
+    let mut command = Command::new(&cross.program);
+    command.arg(&cross.subcommand).args(&cross.args);
+    command.envs(cross.env.iter().map(|(k, v)| (k, v)));
+    run_build(command, root, crates, targets)
+}
+
+/// Runs `command` (a cargo build) for the release `cdylib`s of `crates` and
+/// finds each crate's library for each of `targets` in its messages.
+fn run_build(
+    mut command: Command,
+    root: &Path,
+    crates: &[FmuCrate],
+    targets: &[&Target],
+) -> Result<Vec<Vec<PathBuf>>, String> {
+    command.args(["--release", "--lib", "--message-format=json-render-diagnostics"]);
     for c in crates {
         command.args(["-p", &c.package]);
     }
@@ -84,36 +113,48 @@ pub fn build(cargo: &str, root: &Path, crates: &[FmuCrate]) -> Result<Vec<PathBu
         .current_dir(root)
         .stderr(Stdio::inherit())
         .output()
-        .map_err(|e| format!("cannot run cargo build: {e}"))?;
+        .map_err(|e| format!("cannot run {}: {e}", command.get_program().to_string_lossy()))?;
+    // What is not one of cargo's JSON messages (a wrapper's own words).
+    for line in output.stdout.split(|&b| b == b'\n') {
+        if !line.is_empty() && serde_json::from_slice::<serde_json::Value>(line).is_err() {
+            eprintln!("{}", String::from_utf8_lossy(line));
+        }
+    }
     if !output.status.success() {
-        return Err("cargo build --release failed".into());
+        let names: Vec<&str> = targets.iter().map(|t| t.triple).collect();
+        return Err(format!("the release build for {} failed", names.join(", ")));
     }
-    let (_, prefix, suffix) = platform();
-    let mut libraries = Vec::new();
-    for c in crates {
-        let lib_name = c.package.replace('-', "_");
-        let wanted = format!("{prefix}{lib_name}.{suffix}");
-        let library = output
-            .stdout
-            .split(|&b| b == b'\n')
-            .filter_map(|line| serde_json::from_slice::<serde_json::Value>(line).ok())
-            .filter(|m| m["reason"] == "compiler-artifact")
-            .flat_map(|m| m["filenames"].as_array().cloned().unwrap_or_default())
-            .filter_map(|f| f.as_str().map(PathBuf::from))
-            .find(|f| f.file_name().is_some_and(|n| n == wanted.as_str()))
-            .ok_or_else(|| format!("cargo built no {wanted} for {}", c.package))?;
-        libraries.push(library);
-    }
-    Ok(libraries)
-}
-
-/// The FMI 2.0 platform folder and library prefix and suffix of this machine.
-pub fn platform() -> (&'static str, &'static str, &'static str) {
-    match std::env::consts::OS {
-        "macos" => ("darwin64", "lib", "dylib"),
-        "windows" => ("win64", "", "dll"),
-        _ => ("linux64", "lib", "so"),
-    }
+    let artifacts: Vec<PathBuf> = output
+        .stdout
+        .split(|&b| b == b'\n')
+        .filter_map(|line| serde_json::from_slice::<serde_json::Value>(line).ok())
+        .filter(|m| m["reason"] == "compiler-artifact")
+        .flat_map(|m| m["filenames"].as_array().cloned().unwrap_or_default())
+        .filter_map(|f| f.as_str().map(PathBuf::from))
+        .collect();
+    let cross = targets.len() > 1 || targets.iter().any(|t| t.linker != platform::Linker::Host);
+    targets
+        .iter()
+        .map(|target| {
+            crates
+                .iter()
+                .map(|c| {
+                    let wanted = format!(
+                        "{}{}.{}",
+                        target.cargo_prefix,
+                        c.package.replace('-', "_"),
+                        target.suffix
+                    );
+                    artifacts
+                        .iter()
+                        .filter(|f| !cross || f.components().any(|part| part.as_os_str() == target.triple))
+                        .find(|f| f.file_name().is_some_and(|n| n == wanted.as_str()))
+                        .cloned()
+                        .ok_or_else(|| format!("cargo built no {wanted} for {} ({})", c.package, target.triple))
+                })
+                .collect()
+        })
+        .collect()
 }
 
 /// The `modelIdentifier` of a modelDescription.xml.
@@ -124,15 +165,14 @@ pub fn model_identifier(description: &str) -> Result<&str, String> {
     Ok(&description[start..end])
 }
 
-/// Writes the `.fmu` (a zip) for the library at `library` with its description.
+/// Writes the `.fmu` (a zip): its description, documentation and
+/// `binaries`, each a path in the archive (`binaries/<folder>/<file>`) with
+/// its bytes.
 pub fn package(
-    identifier: &str,
     description: &fmu_framework::ffi::Described,
-    library: &Path,
+    binaries: &[(String, Vec<u8>)],
     fmu: &Path,
 ) -> std::io::Result<()> {
-    let (folder, _, suffix) = platform();
-    let binary = fs::read(library)?;
     if let Some(parent) = fmu.parent() {
         fs::create_dir_all(parent)?;
     }
@@ -140,19 +180,14 @@ pub fn package(
     let file = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let entries: [(String, &[u8], u32); 3] = [
-        (
-            "modelDescription.xml".into(),
-            description.model_description.as_bytes(),
-            0o644,
-        ),
-        (format!("binaries/{folder}/{identifier}.{suffix}"), &binary, 0o755),
-        (
-            "documentation/index.html".into(),
-            description.documentation.as_bytes(),
-            0o644,
-        ),
-    ];
+    let mut entries: Vec<(&str, &[u8], u32)> =
+        vec![("modelDescription.xml", description.model_description.as_bytes(), 0o644)];
+    entries.extend(
+        binaries
+            .iter()
+            .map(|(name, data)| (name.as_str(), data.as_slice(), 0o755)),
+    );
+    entries.push(("documentation/index.html", description.documentation.as_bytes(), 0o644));
     for (name, data, mode) in entries {
         zip.start_file(name, file.unix_permissions(mode))
             .map_err(std::io::Error::other)?;
