@@ -1,0 +1,137 @@
+#!/usr/bin/env bash
+# The FMUs' other platforms, tested on each (build/test.sh runs this after
+# `cargo fmu`, before the linux64 suites, which then run on the FMUs this
+# writes):
+#
+#  1. build/cross/setup.sh --run: Debian's cross gcc, wine64 and qemu-user,
+#     the std's source (Debian's rust-src), zig for darwin (PyPI);
+#  2. `cargo fmu --platforms all`: every FMU with its binaries for linux64,
+#     win64, aarch64-linux, darwin64 (universal x86_64 + arm64) and
+#     aarch64-darwin, each checked as a file (format, architecture, exactly
+#     linux64's exports, the libraries it needs; Mach-O: minimum macOS,
+#     install name, code signature);
+#  3. the Rust test suites (physics, FMI API, the conformance suite of every
+#     FMU, the importer tests) as `cargo test --target x86_64-pc-windows-gnu`
+#     under wine and `--target aarch64-unknown-linux-gnu` under qemu-user;
+#  4. tests/c/fmu_loader.c (tests/c/harness.c on a loaded binary) built with
+#     each platform's C compiler and run on the binary from the packaged
+#     BallScrewEHSA.fmu: the headline case, 20 s at 1 ms; each platform's
+#     P_avg must be the linux64 binary's, bit for bit or within 1e-12
+#     relative.
+#
+# darwin binaries are built and checked, never run: nothing here runs macOS.
+#
+# The test builds use the dev profile without debug info; for aarch64 with
+# opt-level 1 (CROSS_TEST_OPT_LEVEL): the std is built from source with the
+# tests' profile, and unoptimised code under qemu made the suites take 9
+# minutes instead of about one. Debug assertions and overflow checks stay on.
+#
+# Every step prints one line with its time; the whole output of a failed
+# step is printed. Exits nonzero on the first failure.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+root="$PWD"
+source build/venv.sh
+target_dir="${CARGO_TARGET_DIR:-$root/target}"
+work="$target_dir/cross/test"
+mkdir -p "$work"
+start=$SECONDS
+step() { echo "cross: $* ($((SECONDS - start)) s)"; }
+fail() { echo "cross: FAILED: $1" >&2; [ -n "${2:-}" ] && [ -f "$2" ] && { cat "$2" >&2; echo "(log: $2)" >&2; }; exit 1; }
+# timed WHAT LOG COMMAND...: runs COMMAND into LOG, then one line with its
+# wall-clock and CPU time (the builds' CPU time is what a busier or an idler
+# machine does not change).
+timed() {
+    local what=$1 log=$2 wall user sys
+    shift 2
+    local TIMEFORMAT="%R %U %S"
+    { time "$@" >"$log" 2>&1; } 2>"$log.time" || fail "$what" "$log"
+    read -r wall user sys <"$log.time"
+    step "$what: ${wall%.*} s wall, $(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.0f", u + s }') s CPU"
+}
+
+step "setup"
+timed "setup" "$work/setup.log" bash build/cross/setup.sh --run win64 aarch64-linux darwin64 aarch64-darwin
+sed 's/^/  /' "$work/setup.log"
+
+timed "cargo fmu --platforms all" "$work/fmu.log" cargo fmu --platforms all
+grep -E '^cargo fmu: (built|[A-Za-z]+ [a-z0-9_]+-)' "$work/fmu.log" | sed 's/^/  /'
+# fmpy validates each multi-platform FMU and sees its platforms.
+python - "$target_dir"/fmu/*.fmu <<'EOF' || fail "fmpy on the multi-platform FMUs"
+import sys, zipfile
+import fmpy
+from fmpy.validation import validate_fmu
+folders = {"linux64", "win64", "aarch64-linux", "darwin64", "aarch64-darwin"}
+for fmu in sys.argv[1:]:
+    problems = validate_fmu(fmu)
+    names = zipfile.ZipFile(fmu).namelist()
+    found = {n.split("/")[1] for n in names if n.startswith("binaries/") and n.count("/") == 2}
+    platforms = fmpy.supported_platforms(fmu)
+    print(f"cross:   {fmu.rsplit('/', 1)[-1]}: binaries/{{{','.join(sorted(found))}}}, fmpy: {problems or 'valid'}, "
+          f"supported {platforms}")
+    assert problems == [], problems
+    assert found == folders, found
+    assert {"linux64", "win64", "darwin64"} <= set(platforms), platforms
+EOF
+
+# The test suites: fmu-packager is a host program (it builds and loads this
+# machine's binaries); examples and doctests are left to the linux64 run.
+# Without debug info, and incremental compilation off, as CI builds once.
+export CARGO_INCREMENTAL=0 CARGO_PROFILE_DEV_DEBUG=0
+for platform in win64 aarch64-linux; do
+    # Unoptimised code runs at full speed under wine; under qemu-user it made
+    # the suites take 9 minutes, and opt-level 1 takes one.
+    level=0
+    [ "$platform" = aarch64-linux ] && level="${CROSS_TEST_OPT_LEVEL:-1}"
+    log="$work/test-$platform.log"
+    CARGO_PROFILE_DEV_OPT_LEVEL=$level timed "cargo test on $platform (opt-level $level)" "$log" \
+        cargo fmu --platforms "$platform" --cargo test --tests --no-fail-fast --workspace --exclude fmu-packager
+    passed=$(awk '/^test result:/ { p += $4 } END { print p + 0 }' "$log")
+    failed=$(awk '/^test result:/ { f += $6 } END { print f + 0 }' "$log")
+    suites=$(grep -c '^test result:' "$log" || true)
+    step "  $platform: $passed passed, $failed failed, in $suites test binaries"
+done
+unset CARGO_INCREMENTAL CARGO_PROFILE_DEV_DEBUG
+
+step "C harness on the packaged BallScrewEHSA binaries"
+unpacked="$work/BallScrewEHSA"
+rm -rf "$unpacked"
+python -m zipfile -e "$target_dir/fmu/BallScrewEHSA.fmu" "$unpacked"
+read -r guid vr_p_avg vr_m < <(python - "$unpacked/modelDescription.xml" <<'EOF'
+import sys
+import xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+vr = {v.get("name"): v.get("valueReference") for v in root.iter("ScalarVariable")}
+print(root.get("guid"), vr["P_avg"], vr["m"])
+EOF
+)
+cflags=(-std=c99 -Wall -Wextra -Werror -pedantic -O2 -I build -I "$FMI2_HEADERS" -I tests/c)
+declare -A bits
+for platform in linux64 win64 aarch64-linux; do
+    case "$platform" in
+    linux64) cc=(cc); libs=(-ldl); exe="$work/fmu_loader-$platform"; run=(); library=BallScrewEHSA.so ;;
+    win64) cc=(x86_64-w64-mingw32-gcc); libs=(); exe="$work/fmu_loader-$platform.exe"; run=(build/cross/wine.sh); library=BallScrewEHSA.dll ;;
+    aarch64-linux) cc=(aarch64-linux-gnu-gcc); libs=(-ldl); exe="$work/fmu_loader-$platform"; run=(build/cross/qemu.sh); library=BallScrewEHSA.so ;;
+    esac
+    "${cc[@]}" "${cflags[@]}" -o "$exe" tests/c/fmu_loader.c "${libs[@]}" >"$work/cc-$platform.log" 2>&1 ||
+        fail "tests/c/fmu_loader.c does not compile with ${cc[*]}" "$work/cc-$platform.log"
+    log="$work/harness-$platform.log"
+    "${run[@]}" "$exe" "$unpacked/binaries/$platform/$library" "$guid" "$vr_p_avg" "$vr_m" >"$log" 2>&1 ||
+        fail "the C harness on binaries/$platform/$library" "$log"
+    grep -q '^all checks passed' "$log" || fail "the C harness on binaries/$platform/$library did not finish" "$log"
+    bits[$platform]=$(sed -n 's/^P_avg_bits //p' "$log")
+    p_avg=$(sed -n 's/^P_avg //p' "$log")
+    step "  $platform: $(grep '^exports' "$log"), P_avg = $p_avg W (bits ${bits[$platform]}), all checks passed"
+done
+for platform in win64 aarch64-linux; do
+    python - "${bits[linux64]}" "${bits[$platform]}" "$platform" <<'EOF' || fail "P_avg of $platform differs from linux64's"
+import struct, sys
+ref, got = (struct.unpack(">d", bytes.fromhex(b))[0] for b in sys.argv[1:3])
+same = sys.argv[1] == sys.argv[2]
+close = abs(got - ref) <= 1e-12 * abs(ref)
+print(f"cross:   {sys.argv[3]} P_avg {'bit-identical to' if same else 'within 1e-12 of' if close else 'DIFFERS from'} linux64's"
+      + ("" if same else f" ({got!r} vs {ref!r}, {abs(got - ref) / abs(ref):.1e} relative)"))
+sys.exit(0 if close else 1)
+EOF
+done
+step "done"
