@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The whole test suite: formatting, lints, docs, Rust tests (the conformance
-# suite on every FMU), the load/unload leak cycles (and valgrind), a fuzz
-# smoke run, and the Python tests that load the packaged FMUs through fmpy.
+# The whole test suite: formatting, lints, docs, the other platforms' binaries
+# and their tests under wine and qemu-user (build/cross/test.sh), Rust tests
+# (the conformance suite on every FMU), the load/unload leak cycles (and
+# valgrind), a fuzz smoke run, and the Python tests that load the packaged
+# FMUs (which then carry every platform's binary) through fmpy.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source build/venv.sh
@@ -9,6 +11,7 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 cargo fmu
+bash build/cross/test.sh
 cargo test --workspace
 bash build/valgrind_cycles.sh
 FUZZ_SECONDS=15 bash fuzz/smoke.sh

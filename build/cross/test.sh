@@ -21,6 +21,9 @@
 #
 # darwin binaries are built and checked, never run: nothing here runs macOS.
 #
+# CROSS_PLATFORMS (default "win64 aarch64-linux darwin64 aarch64-darwin")
+# names the platforms besides linux64; the run prints which it covers.
+#
 # The test builds use the dev profile without debug info; for aarch64 with
 # opt-level 1 (CROSS_TEST_OPT_LEVEL): the std is built from source with the
 # tests' profile, and unoptimised code under qemu made the suites take 9
@@ -50,19 +53,41 @@ timed() {
     step "$what: ${wall%.*} s wall, $(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.0f", u + s }') s CPU"
 }
 
-step "setup"
-timed "setup" "$work/setup.log" bash build/cross/setup.sh --run win64 aarch64-linux darwin64 aarch64-darwin
+# The platforms besides linux64 (CROSS_PLATFORMS, default all four).
+read -r -a platforms <<<"${CROSS_PLATFORMS:-win64 aarch64-linux darwin64 aarch64-darwin}"
+runnable=()
+for p in "${platforms[@]}"; do
+    case "$p" in
+    win64 | aarch64-linux) runnable+=("$p") ;;
+    darwin64 | aarch64-darwin) ;;
+    *) fail "unknown platform $p in CROSS_PLATFORMS (win64 aarch64-linux darwin64 aarch64-darwin)" ;;
+    esac
+done
+step "platforms: linux64 ${platforms[*]} (tested here: linux64 ${runnable[*]})"
+
+timed "setup" "$work/setup.log" bash build/cross/setup.sh --run "${platforms[@]}"
 sed 's/^/  /' "$work/setup.log"
 
-timed "cargo fmu --platforms all" "$work/fmu.log" cargo fmu --platforms all
+if printf '%s\n' "${runnable[@]}" | grep -qx win64; then
+    # One wineserver for every Windows program of this run: each program
+    # would start its own, and one starting while the last one's server
+    # shuts down fails ("wine client error: recvmsg: Connection reset").
+    export WINEPREFIX="$target_dir/cross/wine/prefix" WINEDEBUG=-all
+    /usr/lib/wine/wineserver -p
+    trap '/usr/lib/wine/wineserver -k 2>/dev/null || true' EXIT
+fi
+
+list="$(printf ',%s' linux64 "${platforms[@]}")"
+timed "cargo fmu --platforms ${list#,}" "$work/fmu.log" cargo fmu --platforms "${list#,}"
 grep -E '^cargo fmu: (built|[A-Za-z]+ [a-z0-9_]+-)' "$work/fmu.log" | sed 's/^/  /'
 # fmpy validates each multi-platform FMU and sees its platforms.
-python - "$target_dir"/fmu/*.fmu <<'EOF' || fail "fmpy on the multi-platform FMUs"
+python - "${list#,}" "$target_dir"/fmu/*.fmu <<'EOF' || fail "fmpy on the multi-platform FMUs"
 import sys, zipfile
 import fmpy
 from fmpy.validation import validate_fmu
-folders = {"linux64", "win64", "aarch64-linux", "darwin64", "aarch64-darwin"}
-for fmu in sys.argv[1:]:
+folders = set(sys.argv[1].split(","))
+fmpy_names = {"linux64", "win64", "darwin64"} & (folders | ({"darwin64"} if "aarch64-darwin" in folders else set()))
+for fmu in sys.argv[2:]:
     problems = validate_fmu(fmu)
     names = zipfile.ZipFile(fmu).namelist()
     found = {n.split("/")[1] for n in names if n.startswith("binaries/") and n.count("/") == 2}
@@ -71,21 +96,28 @@ for fmu in sys.argv[1:]:
           f"supported {platforms}")
     assert problems == [], problems
     assert found == folders, found
-    assert {"linux64", "win64", "darwin64"} <= set(platforms), platforms
+    assert fmpy_names <= set(platforms), platforms
 EOF
 
 # The test suites: fmu-packager is a host program (it builds and loads this
 # machine's binaries); examples and doctests are left to the linux64 run.
 # Without debug info, and incremental compilation off, as CI builds once.
 export CARGO_INCREMENTAL=0 CARGO_PROFILE_DEV_DEBUG=0
-for platform in win64 aarch64-linux; do
+for platform in "${runnable[@]}"; do
     # Unoptimised code runs at full speed under wine; under qemu-user it made
     # the suites take 9 minutes, and opt-level 1 takes one.
     level=0
-    [ "$platform" = aarch64-linux ] && level="${CROSS_TEST_OPT_LEVEL:-1}"
+    exclude=(--exclude fmu-packager)
+    if [ "$platform" = aarch64-linux ]; then
+        level="${CROSS_TEST_OPT_LEVEL:-1}"
+        # tests/importer's fmu-runner (crates.io, 0.4.4) predates FMI 2.0.4:
+        # on aarch64 it opens binaries/linux64 (x86_64), not aarch64-linux.
+        # The C harness below loads the aarch64-linux binary of the FMU.
+        exclude+=(--exclude fmu-importer-tests)
+    fi
     log="$work/test-$platform.log"
     CARGO_PROFILE_DEV_OPT_LEVEL=$level timed "cargo test on $platform (opt-level $level)" "$log" \
-        cargo fmu --platforms "$platform" --cargo test --tests --no-fail-fast --workspace --exclude fmu-packager
+        cargo fmu --platforms "$platform" --cargo test --tests --no-fail-fast --workspace "${exclude[@]}"
     passed=$(awk '/^test result:/ { p += $4 } END { print p + 0 }' "$log")
     failed=$(awk '/^test result:/ { f += $6 } END { print f + 0 }' "$log")
     suites=$(grep -c '^test result:' "$log" || true)
@@ -107,7 +139,7 @@ EOF
 )
 cflags=(-std=c99 -Wall -Wextra -Werror -pedantic -O2 -I build -I "$FMI2_HEADERS" -I tests/c)
 declare -A bits
-for platform in linux64 win64 aarch64-linux; do
+for platform in linux64 "${runnable[@]}"; do
     case "$platform" in
     linux64) cc=(cc); libs=(-ldl); exe="$work/fmu_loader-$platform"; run=(); library=BallScrewEHSA.so ;;
     win64) cc=(x86_64-w64-mingw32-gcc); libs=(); exe="$work/fmu_loader-$platform.exe"; run=(build/cross/wine.sh); library=BallScrewEHSA.dll ;;
@@ -119,11 +151,12 @@ for platform in linux64 win64 aarch64-linux; do
     "${run[@]}" "$exe" "$unpacked/binaries/$platform/$library" "$guid" "$vr_p_avg" "$vr_m" >"$log" 2>&1 ||
         fail "the C harness on binaries/$platform/$library" "$log"
     grep -q '^all checks passed' "$log" || fail "the C harness on binaries/$platform/$library did not finish" "$log"
-    bits[$platform]=$(sed -n 's/^P_avg_bits //p' "$log")
-    p_avg=$(sed -n 's/^P_avg //p' "$log")
-    step "  $platform: $(grep '^exports' "$log"), P_avg = $p_avg W (bits ${bits[$platform]}), all checks passed"
+    # (wine's console ends lines with CR LF)
+    bits[$platform]=$(tr -d '\r' <"$log" | sed -n 's/^P_avg_bits //p')
+    p_avg=$(tr -d '\r' <"$log" | sed -n 's/^P_avg //p')
+    step "  $platform: $(tr -d '\r' <"$log" | grep '^exports'), P_avg = $p_avg W (bits ${bits[$platform]}), all checks passed"
 done
-for platform in win64 aarch64-linux; do
+for platform in "${runnable[@]}"; do
     python - "${bits[linux64]}" "${bits[$platform]}" "$platform" <<'EOF' || fail "P_avg of $platform differs from linux64's"
 import struct, sys
 ref, got = (struct.unpack(">d", bytes.fromhex(b))[0] for b in sys.argv[1:3])

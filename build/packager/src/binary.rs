@@ -79,7 +79,7 @@ fn sample(names: &[&str]) -> String {
 
 /// The symbols zig's linker exports from every Mach-O dylib, besides the
 /// library's own (C names, without Mach-O's leading `_`).
-const MACHO_LINKER_EXPORTS: [&str; 4] = [
+pub const MACHO_LINKER_EXPORTS: [&str; 4] = [
     "__dso_handle",
     "_mh_dylib_header",
     "__isOSVersionAtLeast",
