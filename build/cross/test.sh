@@ -27,7 +27,7 @@
 # The test builds use the dev profile without debug info; for aarch64 with
 # opt-level 1 (CROSS_TEST_OPT_LEVEL): the std is built from source with the
 # tests' profile, and unoptimised code under qemu made the suites take 9
-# minutes instead of about one. Debug assertions and overflow checks stay on.
+# minutes instead of under one. Debug assertions and overflow checks stay on.
 #
 # Every step prints one line with its time; the whole output of a failed
 # step is printed. Exits nonzero on the first failure.
