@@ -189,6 +189,7 @@ if [ $run = 1 ] && printf '%s\n' "${platforms[@]}" | grep -qx win64; then
         mkdir -p "$cross/wine"
         WINEPREFIX="$prefix" WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml=" /usr/lib/wine/wine64 wineboot --init \
             >"$cross/wine/wineboot.log" 2>&1 || { cat "$cross/wine/wineboot.log" >&2; die "wineboot failed"; }
+        WINEPREFIX="$prefix" /usr/lib/wine/wineserver -w # until wineboot's server has stopped
         # Wine 8 has no bcryptprimitives.dll, which Rust's std needs (see the file).
         x86_64-w64-mingw32-gcc -O2 -Wall -Wextra -Werror -shared -o "$shim" "$root/build/cross/bcryptprimitives.c" -ladvapi32 ||
             die "cannot build build/cross/bcryptprimitives.c"

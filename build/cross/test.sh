@@ -73,7 +73,8 @@ if printf '%s\n' "${runnable[@]}" | grep -qx win64; then
     # would start its own, and one starting while the last one's server
     # shuts down fails ("wine client error: recvmsg: Connection reset").
     export WINEPREFIX="$target_dir/cross/wine/prefix" WINEDEBUG=-all
-    /usr/lib/wine/wineserver -p
+    /usr/lib/wine/wineserver -w # until a server still running (wineboot's) is gone
+    /usr/lib/wine/wineserver -p || fail "cannot start a persistent wineserver for $WINEPREFIX"
     trap '/usr/lib/wine/wineserver -k 2>/dev/null || true' EXIT
 fi
 
