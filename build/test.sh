@@ -11,7 +11,10 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 cargo fmu
-bash build/cross/test.sh
+# win64 and aarch64-linux, built and tested under wine and qemu-user; the
+# darwin builds (checked as files only, never run here) would add about 5
+# minutes: CROSS_PLATFORMS="win64 aarch64-linux darwin64 aarch64-darwin" adds them.
+CROSS_PLATFORMS="${CROSS_PLATFORMS:-win64 aarch64-linux}" bash build/cross/test.sh
 cargo test --workspace
 bash build/valgrind_cycles.sh
 FUZZ_SECONDS=15 bash fuzz/smoke.sh
