@@ -157,6 +157,14 @@ fn run_build(
         .collect()
 }
 
+/// This machine's FMI 2.0 platform folder and its cdylib's file name prefix
+/// and suffix, from [`platform::host`] (linux64 on anything else).
+pub fn platform() -> (&'static str, &'static str, &'static str) {
+    let host = platform::host().unwrap_or(&platform::PLATFORMS[0]);
+    let target = host.targets[0];
+    (host.fmi2_folder, target.cargo_prefix, target.suffix)
+}
+
 /// The `modelIdentifier` of a modelDescription.xml.
 pub fn model_identifier(description: &str) -> Result<&str, String> {
     let key = "modelIdentifier=\"";
