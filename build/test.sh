@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite, stage by stage: the Python environment, ruff, rustfmt,
-# clippy, rustdoc, `cargo fmu`, the Rust tests (the conformance suite on every
-# FMU), the load/unload leak cycles (and valgrind), a fuzz smoke run, and the
-# Python tests that load the packaged FMUs through fmpy. Every stage runs even
+# clippy, rustdoc, `cargo fmu`, the other platforms' binaries and their tests
+# under wine and qemu-user (build/cross/test.sh), the Rust tests (the
+# conformance suite on every FMU), the load/unload leak cycles (and valgrind),
+# a fuzz smoke run, and the Python tests that load the packaged FMUs (which
+# then carry every platform's binary) through fmpy. Every stage runs even
 # after one fails; a summary of all of them comes last, and the exit status is
 # non-zero if any failed. Each stage's output is also kept in
 # target/test-logs/<stage>.log.
@@ -20,7 +22,7 @@ if [ $# -gt 0 ]; then
 fi
 
 names=() statuses=() details=() times=()
-total=10
+total=11
 index=0
 passed=0 failed=0
 
@@ -73,6 +75,16 @@ detail() {
                 [ "$status" = 0 ] || DETAIL="a finding or a failure: see $log"
             fi
             ;;
+        "cross platforms")
+            # "cross:   win64: 168 passed, 0 failed, in 20 test binaries (...)"
+            line='s/^cross:   *\([a-z0-9_-]*\): \([0-9]*\) passed, \([0-9]*\) failed, in .*/'
+            p=$(sed -n "${line}\2/p" "$log" | sum)
+            f=$(sed -n "${line}\3/p" "$log" | sum)
+            [ "$status" = 0 ] || [ "$f" != 0 ] || f=1
+            passed=$((passed + p)) failed=$((failed + f))
+            DETAIL="$(sed -n "${line}\1 \2/p" "$log" | paste -sd, | sed 's/,/, /g') passed; $(grep -c 'P_avg bit-identical' "$log") P_avg bit-identical to linux64's"
+            [ "$status" = 0 ] || DETAIL="$DETAIL; see $log"
+            ;;
         "leak cycles")
             DETAIL="$(grep -oE '[0-9]+ bytes lost, [0-9?]+ errors' "$log" | head -n 1) under valgrind"
             [ "$status" = 0 ] || DETAIL="see $log"
@@ -102,6 +114,10 @@ stage "rustfmt" cargo fmt --all -- --check
 stage "clippy" cargo clippy --workspace --all-targets --quiet -- -D warnings
 stage "rustdoc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 stage "cargo fmu" cargo fmu
+# win64 and aarch64-linux, built and tested under wine and qemu-user; the
+# darwin builds (checked as files only, never run here) would add about 5
+# minutes: CROSS_PLATFORMS="win64 aarch64-linux darwin64 aarch64-darwin" adds them.
+stage "cross platforms" env CROSS_PLATFORMS="${CROSS_PLATFORMS:-win64 aarch64-linux}" bash build/cross/test.sh
 stage "cargo test" cargo test --workspace
 stage "leak cycles" bash build/valgrind_cycles.sh
 stage "fuzz smoke" env FUZZ_SECONDS=15 bash fuzz/smoke.sh

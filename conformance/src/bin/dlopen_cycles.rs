@@ -58,6 +58,11 @@
 //! both are printed but not enforced: valgrind replaces malloc and its RSS
 //! holds its translations. Its own leak check (`--leak-check=full`) applies
 //! there; build/valgrind_cycles.sh runs both.
+//!
+//! It measures glibc's malloc, `dlopen` and /proc: a program for Linux with
+//! glibc. Built for another target (the cross-built test suites of
+//! build/cross/test.sh build every binary of this crate) it only says so.
+#![cfg_attr(not(all(target_os = "linux", target_env = "gnu")), allow(dead_code, unused_imports))]
 
 use std::ffi::{CStr, CString};
 use std::fs;
@@ -91,6 +96,13 @@ const STEP: f64 = 1e-3;
 /// The tunable that keeps freed chunks out of malloc's per-thread cache.
 const NO_TCACHE: &str = "glibc.malloc.tcache_count=0";
 
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn main() -> ExitCode {
+    eprintln!("dlopen_cycles: Linux with glibc only (dlopen, mallinfo2, /proc)");
+    ExitCode::FAILURE
+}
+
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn main() -> ExitCode {
     let tunables = std::env::var("GLIBC_TUNABLES").unwrap_or_default();
     if !ffi::under_valgrind() && !tunables.split(':').any(|t| t == NO_TCACHE) {
@@ -357,6 +369,7 @@ fn plan(dir: &Path, description: &Description) -> Result<Plan, String> {
     })
 }
 
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn check(fmu: &Path, cycles: usize, report_only: bool) -> Result<Growth, String> {
     let (dir, description) = unpack(fmu)?;
     let plan = plan(&dir.0, &description)?;
@@ -452,6 +465,7 @@ fn check(fmu: &Path, cycles: usize, report_only: bool) -> Result<Growth, String>
 }
 
 /// One load/use/unload cycle; `k` picks the ending.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn cycle(plan: &Plan, k: usize) -> Result<(), String> {
     use ffi::{ERROR, OK};
     if plan.fmi3 {
@@ -542,6 +556,7 @@ fn cycle(plan: &Plan, k: usize) -> Result<(), String> {
 }
 
 /// A Model Exchange instance's part of a cycle, with `nx` states.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn model_exchange_cycle(library: &ffi::Library, plan: &Plan, nx: usize) -> Result<(), String> {
     use ffi::OK;
     let fmu = library.instantiate(c"dlopen_cycles_me", &plan.guid, &plan.resources, 0)?;
@@ -577,6 +592,7 @@ fn model_exchange_cycle(library: &ffi::Library, plan: &Plan, nx: usize) -> Resul
 
 /// The FMI 3.0 cycles, through the `fmi3*` functions (non-variadic logger,
 /// C `bool` flags).
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 mod fmi3 {
     use super::{Plan, STEP};
     use fmu_framework::ffi::*;
@@ -789,6 +805,7 @@ fn vm_rss_kb() -> i64 {
 }
 
 /// The importer's side of the C API: every `unsafe` of this program.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
 mod ffi {
     use super::CStr;
     use fmu_framework::ffi::*;
