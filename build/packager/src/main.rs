@@ -234,12 +234,7 @@ fn build_others(
     identifiers: &[String],
     platforms: &[&Platform],
 ) -> Result<std::collections::HashMap<&'static str, Vec<PathBuf>>, String> {
-    let mut targets: Vec<&'static Target> = Vec::new();
-    for t in platforms.iter().flat_map(|p| p.targets.iter().copied()) {
-        if !targets.contains(&t) {
-            targets.push(t);
-        }
-    }
+    let targets = targets_of(platforms);
     let names: Vec<&str> = platforms.iter().map(|p| p.fmi2_folder).collect();
     let mut built = std::collections::HashMap::new();
     let gcc: Vec<&Target> = targets
@@ -286,6 +281,18 @@ fn build_others(
         );
     }
     Ok(built)
+}
+
+/// The Rust targets of `platforms`, each once (darwin64 and aarch64-darwin
+/// share aarch64-apple-darwin), in the platforms' order.
+fn targets_of(platforms: &[&Platform]) -> Vec<&'static Target> {
+    let mut targets: Vec<&'static Target> = Vec::new();
+    for t in platforms.iter().flat_map(|p| p.targets.iter().copied()) {
+        if !targets.contains(&t) {
+            targets.push(t);
+        }
+    }
+    targets
 }
 
 fn triples(targets: &[&Target]) -> String {
@@ -342,12 +349,7 @@ fn run_cargo(
         return Err("--cargo is for the cross platforms: name some with --platforms".into());
     }
     let names: Vec<&str> = platforms.iter().map(|p| p.fmi2_folder).collect();
-    let mut targets: Vec<&'static Target> = Vec::new();
-    for t in platforms.iter().flat_map(|p| p.targets.iter().copied()) {
-        if !targets.contains(&t) {
-            targets.push(t);
-        }
-    }
+    let targets = targets_of(platforms);
     for zig in [false, true] {
         let group: Vec<&Target> = targets
             .iter()
