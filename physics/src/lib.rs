@@ -8,6 +8,7 @@
 #![forbid(unsafe_code)]
 
 mod closed_form;
+pub mod extended;
 pub mod harmonic;
 mod outputs;
 mod params;

@@ -1,0 +1,996 @@
+//! The opt-in extensions of the BS-EHSA (docs/model-notes.md, Sect. "Extensions"):
+//! viscous and Coulomb friction with sticking, end stops, and a diode bridge into
+//! the resistor or into a battery, integrated exactly by regimes.
+//!
+//! In every regime (sliding up or down or stuck; free, on a stop or leaving it;
+//! bridge blocking or conducting either way) the model with its excitation is
+//! the affine-linear system `xi' = M_r xi` with
+//! `xi = [z, v, y_v, sin(w t), cos(w t), 1, a, a', a'']` (`y_v` the external
+//! base velocity, whose rate is the external acceleration `a`). A step is
+//! `exp(M_r h)`; each regime's boundary is a linear function `g . xi` of the
+//! state, scanned on the exact solution and located by bisection to 1e-13 s,
+//! after which the step goes on in the next regime. The energies are
+//! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential.
+//!
+//! Not yet here (see the issue): the power-flow efficiency model and the coil
+//! inductance.
+
+use super::Params;
+use nalgebra::SMatrix;
+use serde::{Deserialize, Serialize};
+
+const N: usize = 9;
+const Z: usize = 0;
+const V: usize = 1;
+const YV: usize = 2;
+const S: usize = 3;
+const C: usize = 4;
+const ONE: usize = 5;
+const A: usize = 6;
+const A1: usize = 7;
+const A2: usize = 8;
+
+type Mat = SMatrix<f64, N, N>;
+type Mat2 = SMatrix<f64, { 2 * N }, { 2 * N }>;
+type Vec9 = SMatrix<f64, N, 1>;
+type Row = SMatrix<f64, 1, N>;
+
+/// The extensions' parameters. [`Extensions::OFF`] is the paper's model.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Extensions {
+    /// 0: the paper's efficiency model; 1: power flow (not implemented yet).
+    pub efficiency_model: i32,
+    /// Back-driving efficiency of the ball screw (efficiency model 1).
+    pub eta_b_back: f64,
+    /// Back-driving efficiency of the gearhead (efficiency model 1).
+    pub eta_g_back: f64,
+    /// Coulomb friction at the rod, N.
+    pub f_c: f64,
+    /// Static friction at the rod, N (at least `f_c`).
+    pub f_s: f64,
+    /// Viscous friction at the rod, N s/m.
+    pub c_v: f64,
+    /// Free stroke either way from equilibrium, m (0: no end stops).
+    pub stroke_max: f64,
+    /// End-stop stiffness, N/m.
+    pub k_stop: f64,
+    /// End-stop damping, N s/m.
+    pub c_stop: f64,
+    /// Coil inductance, H (not implemented yet: 0 only).
+    pub l_coil: f64,
+    /// 0: resistor; 1: diode bridge into the resistor; 2: diode bridge into a battery.
+    pub load_type: i32,
+    /// Forward voltage per diode, V.
+    pub v_d: f64,
+    /// Battery EMF, V.
+    pub v_bat: f64,
+    /// Battery series resistance, Ohm.
+    pub r_bat: f64,
+}
+
+impl Extensions {
+    /// Everything off: the paper's linear model.
+    pub const OFF: Self = Self {
+        efficiency_model: 0,
+        eta_b_back: 0.9,
+        eta_g_back: 0.7,
+        f_c: 0.0,
+        f_s: 0.0,
+        c_v: 0.0,
+        stroke_max: 0.0,
+        k_stop: 0.0,
+        c_stop: 0.0,
+        l_coil: 0.0,
+        load_type: 0,
+        v_d: 0.7,
+        v_bat: 12.0,
+        r_bat: 0.05,
+    };
+
+    /// Whether the model is the paper's (then the linear stepper runs).
+    pub fn is_off(&self) -> bool {
+        self.efficiency_model == 0
+            && self.f_c == 0.0
+            && self.f_s == 0.0
+            && self.c_v == 0.0
+            && self.stroke_max == 0.0
+            && self.l_coil == 0.0
+            && self.load_type == 0
+    }
+
+    /// Why these values are refused, naming the variable, if they are.
+    pub fn check(&self) -> Result<(), String> {
+        let non_negative = [
+            ("F_c", self.f_c),
+            ("F_s", self.f_s),
+            ("c_v", self.c_v),
+            ("stroke_max", self.stroke_max),
+            ("k_stop", self.k_stop),
+            ("c_stop", self.c_stop),
+            ("L_coil", self.l_coil),
+            ("V_d", self.v_d),
+            ("V_bat", self.v_bat),
+            ("R_bat", self.r_bat),
+        ];
+        for (name, x) in non_negative {
+            if !(x >= 0.0 && x.is_finite()) {
+                return Err(format!("{name} = {x} must be finite and >= 0"));
+            }
+        }
+        for (name, x) in [("eta_b_back", self.eta_b_back), ("eta_g_back", self.eta_g_back)] {
+            if !(x > 0.0 && x <= 1.0) {
+                return Err(format!("{name} = {x} must be in (0, 1]"));
+            }
+        }
+        if self.f_s < self.f_c {
+            return Err(format!(
+                "F_s = {} must be at least F_c = {} (static friction is not below Coulomb friction)",
+                self.f_s, self.f_c
+            ));
+        }
+        if self.stroke_max > 0.0 && self.k_stop <= 0.0 {
+            return Err(format!(
+                "k_stop = {} must be > 0 when stroke_max = {} sets end stops",
+                self.k_stop, self.stroke_max
+            ));
+        }
+        if !(0..=1).contains(&self.efficiency_model) {
+            return Err(format!("efficiency_model = {} must be 0 or 1", self.efficiency_model));
+        }
+        if !(0..=2).contains(&self.load_type) {
+            return Err(format!("load_type = {} must be 0, 1 or 2", self.load_type));
+        }
+        if self.efficiency_model == 1 {
+            return Err("efficiency_model = 1 (power flow) is not implemented yet".into());
+        }
+        if self.l_coil > 0.0 {
+            return Err(format!("L_coil = {} > 0 is not implemented yet", self.l_coil));
+        }
+        Ok(())
+    }
+}
+
+/// Which affine-linear piece of the model holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct Regime {
+    /// Direction of sliding, +1 or -1; 0: stuck.
+    pub slide: i8,
+    /// +1 or -1: on the upper or lower stop; 0: free.
+    pub stop: i8,
+    /// On a stop but leaving it faster than it recovers: the stop force, which
+    /// may not pull, is clipped to 0.
+    pub clipped: bool,
+    /// Bridge conducting with the current's sign, +1 or -1; 0: blocking.
+    /// Always +1 for the plain resistor.
+    pub conduct: i8,
+}
+
+impl Regime {
+    /// The `mode` output: `slide + 2` (1 sliding down, 2 stuck, 3 sliding up),
+    /// plus 10 times the stop (`stop + 2`, `+ 3` when clipped: 1 lower, 2
+    /// free, 3 upper, 4 and 0 upper and lower clipped), plus 100 times
+    /// `conduct + 2` (1, 3 conducting either way, 2 blocking).
+    pub fn code(&self) -> i32 {
+        let stop = match (self.stop, self.clipped) {
+            (1, true) => 4,
+            (-1, true) => 0,
+            (s, _) => i32::from(s) + 2,
+        };
+        i32::from(self.slide) + 2 + 10 * stop + 100 * (i32::from(self.conduct) + 2)
+    }
+}
+
+/// Energies since the start, J.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Energies {
+    pub e_in: f64,
+    pub e_load: f64,
+    pub e_int: f64,
+    pub e_friction: f64,
+    pub e_stop: f64,
+    pub e_diode: f64,
+    pub e_bat: f64,
+}
+
+/// Constants of the model shared by all regimes.
+#[derive(Clone, Copy, Debug)]
+struct Coefficients {
+    m: f64,
+    m_eq: f64,
+    k: f64,
+    /// EMF per stroke velocity `k_e G`, V s/m.
+    emf: f64,
+    /// Force per current `k_t G`, N/A.
+    force_per_current: f64,
+    /// Series resistance of the conducting circuit, Ohm.
+    r_circuit: f64,
+    /// Bridge threshold: 2 V_d (plus V_bat), V.
+    threshold: f64,
+    w: f64,
+    amplitude: f64,
+}
+
+/// The extended BS-EHSA with its state, integrated regime by regime.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ExtendedHarvester {
+    pub params: Params,
+    pub ext: Extensions,
+    pub r_load: f64,
+    /// External base velocity and acceleration with its two rates, held as a
+    /// polynomial over the step (the base velocity follows the acceleration).
+    pub v_base: f64,
+    pub a_base: [f64; 3],
+    pub time: f64,
+    pub z: f64,
+    pub v: f64,
+    pub regime: Regime,
+    pub energies: Energies,
+    /// Regime switches since the start.
+    pub switches: u64,
+    #[serde(skip)]
+    cache: Vec<((Regime, u64, u64), Piece)>,
+}
+
+/// One piece of a regime: its exponential and Gram matrices.
+#[derive(Clone, Debug)]
+struct Piece {
+    phi: Mat,
+    g_v: Mat,
+    g_in: Mat,
+}
+
+/// A boundary of a regime: leave when `g . xi > 0`.
+#[derive(Clone, Copy, Debug)]
+enum Exit {
+    /// Sliding velocity reaches 0.
+    Halt,
+    /// Stuck: the driving force exceeds static friction, upward (+1) or downward.
+    BreakAway(i8),
+    /// Free: reaching the stop on this side.
+    Hit(i8),
+    /// On a stop: leaving it.
+    Leave,
+    /// On a stop: its force would pull (to the clipped regime), or pushes again.
+    Clip,
+    Unclip,
+    /// Blocking: the EMF exceeds the threshold on this side.
+    Open(i8),
+    /// Conducting: the current reaches 0.
+    Close,
+}
+
+impl ExtendedHarvester {
+    pub fn new(params: Params, ext: Extensions, r_load: f64, start_time: f64) -> Self {
+        let mut h = Self {
+            params,
+            ext,
+            r_load,
+            v_base: 0.0,
+            a_base: [0.0; 3],
+            time: start_time,
+            z: params.z0,
+            v: params.v0,
+            regime: Regime {
+                slide: 1,
+                stop: 0,
+                clipped: false,
+                conduct: 1,
+            },
+            energies: Energies::default(),
+            switches: 0,
+            cache: Vec::new(),
+        };
+        h.regime = h.classify(&h.xi());
+        h
+    }
+
+    fn coefficients(&self) -> Coefficients {
+        let p = &self.params;
+        let g = p.k_g * p.eta_g * p.shaft_speed_per_velocity();
+        let (r_circuit, threshold) = match self.ext.load_type {
+            0 => (p.r_int + self.r_load, 0.0),
+            1 => (p.r_int + self.r_load, 2.0 * self.ext.v_d),
+            _ => (p.r_int + self.ext.r_bat, 2.0 * self.ext.v_d + self.ext.v_bat),
+        };
+        Coefficients {
+            m: p.m,
+            m_eq: p.equivalent_mass(),
+            k: p.k,
+            emf: p.k_e * g,
+            force_per_current: p.k_t * g,
+            r_circuit,
+            threshold,
+            w: p.excitation_pulsation(),
+            amplitude: p.amplitude,
+        }
+    }
+
+    fn xi(&self) -> Vec9 {
+        let (s, c) = (self.coefficients().w * self.time).sin_cos();
+        let [a, a1, a2] = self.a_base;
+        Vec9::from_column_slice(&[self.z, self.v, self.v_base, s, c, 1.0, a, a1, a2])
+    }
+
+    /// The base acceleration `y''` as a row.
+    fn base_acceleration(c: &Coefficients) -> Row {
+        let mut r = Row::zeros();
+        r[S] = -c.amplitude * c.w * c.w;
+        r[A] = 1.0;
+        r
+    }
+
+    /// The base velocity `y'` as a row.
+    fn base_velocity(c: &Coefficients) -> Row {
+        let mut r = Row::zeros();
+        r[C] = c.amplitude * c.w;
+        r[YV] = 1.0;
+        r
+    }
+
+    /// Stop force row (regardless of clipping) on side `side`.
+    fn stop_force(&self, side: i8) -> Row {
+        let mut r = Row::zeros();
+        r[Z] = self.ext.k_stop;
+        r[V] = self.ext.c_stop;
+        r[ONE] = -f64::from(side) * self.ext.k_stop * self.ext.stroke_max;
+        r
+    }
+
+    /// Current row in a conducting regime (the plain resistor included).
+    fn current(&self, c: &Coefficients, conduct: i8) -> Row {
+        let mut r = Row::zeros();
+        if conduct != 0 {
+            r[V] = c.emf / c.r_circuit;
+            r[ONE] = -f64::from(conduct) * c.threshold / c.r_circuit;
+        }
+        r
+    }
+
+    /// The force at rest that would move the rod: `-k z - F_stop - m y''`.
+    fn driving_force(&self, c: &Coefficients, regime: Regime) -> Row {
+        let mut r = -Self::base_acceleration(c) * c.m;
+        r[Z] -= c.k;
+        if regime.stop != 0 && !regime.clipped {
+            let mut stop = self.stop_force(regime.stop);
+            stop[V] = 0.0;
+            r -= stop;
+        }
+        r
+    }
+
+    /// `z''` as a row: Eq. 6 with friction, stops and the bridge.
+    fn acceleration(&self, c: &Coefficients, regime: Regime) -> Row {
+        if regime.slide == 0 {
+            return Row::zeros();
+        }
+        let mut f = -Self::base_acceleration(c) * c.m;
+        f[Z] -= c.k;
+        f[V] -= self.ext.c_v;
+        f[ONE] -= f64::from(regime.slide) * self.ext.f_c;
+        f -= self.current(c, regime.conduct) * c.force_per_current;
+        if regime.stop != 0 && !regime.clipped {
+            f -= self.stop_force(regime.stop);
+        }
+        f / c.m_eq
+    }
+
+    fn matrix(&self, c: &Coefficients, regime: Regime) -> Mat {
+        let mut m = Mat::zeros();
+        if regime.slide != 0 {
+            m[(Z, V)] = 1.0;
+            m.set_row(V, &self.acceleration(c, regime));
+        }
+        m[(YV, A)] = 1.0;
+        m[(S, C)] = c.w;
+        m[(C, S)] = -c.w;
+        m[(A, A1)] = 1.0;
+        m[(A1, A2)] = 1.0;
+        m
+    }
+
+    /// Every exit of `regime` with its row `g` (leave when `g . xi > 0`).
+    fn exit_rows(&self, c: &Coefficients, regime: Regime, out: &mut Vec<(Exit, Row)>) {
+        out.clear();
+        if self.ext.f_s > 0.0 {
+            if regime.slide == 0 {
+                let drive = self.driving_force(c, regime);
+                let mut up = drive;
+                up[ONE] -= self.ext.f_s;
+                let mut down = -drive;
+                down[ONE] -= self.ext.f_s;
+                out.push((Exit::BreakAway(1), up));
+                out.push((Exit::BreakAway(-1), down));
+            } else {
+                let mut g = Row::zeros();
+                g[V] = -f64::from(regime.slide);
+                out.push((Exit::Halt, g));
+            }
+        }
+        if self.ext.stroke_max > 0.0 {
+            let s = self.ext.stroke_max;
+            if regime.stop == 0 {
+                for side in [1i8, -1] {
+                    let mut g = Row::zeros();
+                    g[Z] = f64::from(side);
+                    g[ONE] = -s;
+                    out.push((Exit::Hit(side), g));
+                }
+            } else {
+                let side = f64::from(regime.stop);
+                let mut g = Row::zeros();
+                g[Z] = -side;
+                g[ONE] = s;
+                out.push((Exit::Leave, g));
+                if self.ext.c_stop > 0.0 {
+                    // The stop's force along the side it pushes towards.
+                    let push = self.stop_force(regime.stop) * side;
+                    if regime.clipped {
+                        out.push((Exit::Unclip, push));
+                    } else {
+                        out.push((Exit::Clip, -push));
+                    }
+                }
+            }
+        }
+        if self.ext.load_type != 0 {
+            if regime.conduct == 0 {
+                for side in [1i8, -1] {
+                    let mut g = Row::zeros();
+                    g[V] = f64::from(side) * c.emf;
+                    g[ONE] = -c.threshold;
+                    out.push((Exit::Open(side), g));
+                }
+            } else {
+                out.push((
+                    Exit::Close,
+                    -self.current(c, regime.conduct) * f64::from(regime.conduct),
+                ));
+            }
+        }
+    }
+
+    /// The regime that holds at `xi` from scratch (at the start of a run).
+    fn classify(&self, xi: &Vec9) -> Regime {
+        let c = self.coefficients();
+        let (z, v) = (xi[Z], xi[V]);
+        let s = self.ext.stroke_max;
+        let mut r = Regime {
+            slide: 1,
+            stop: 0,
+            clipped: false,
+            conduct: 1,
+        };
+        if s > 0.0 && z.abs() > s {
+            r.stop = z.signum() as i8;
+            let push = (self.stop_force(r.stop) * xi)[0] * z.signum();
+            r.clipped = push < 0.0;
+        }
+        if self.ext.load_type != 0 {
+            let emf = c.emf * v;
+            r.conduct = if emf > c.threshold {
+                1
+            } else if emf < -c.threshold {
+                -1
+            } else {
+                0
+            };
+        }
+        if v != 0.0 {
+            r.slide = v.signum() as i8;
+        } else if self.ext.f_s > 0.0 {
+            let drive = (self.driving_force(&c, r) * xi)[0];
+            r.slide = if drive.abs() <= self.ext.f_s {
+                0
+            } else {
+                drive.signum() as i8
+            };
+        } else {
+            // No friction: the direction is immaterial.
+            r.slide = 1;
+        }
+        r
+    }
+
+    /// The regime after `exit` at `xi`.
+    fn switch(&self, c: &Coefficients, exit: Exit, xi: &Vec9) -> Regime {
+        let mut r = self.regime;
+        match exit {
+            Exit::Halt => {
+                let stuck = Regime { slide: 0, ..r };
+                let drive = (self.driving_force(c, stuck) * xi)[0];
+                r.slide = if drive.abs() <= self.ext.f_s {
+                    0
+                } else {
+                    drive.signum() as i8
+                };
+            }
+            Exit::BreakAway(side) => r.slide = side,
+            Exit::Hit(side) => {
+                r.stop = side;
+                r.clipped = false;
+            }
+            Exit::Leave => {
+                r.stop = 0;
+                r.clipped = false;
+            }
+            Exit::Clip => r.clipped = true,
+            Exit::Unclip => r.clipped = false,
+            Exit::Open(side) => r.conduct = side,
+            Exit::Close => r.conduct = 0,
+        }
+        r
+    }
+
+    /// `E_stored`: kinetic energy of the sprung mass and of the rotating
+    /// parts, spring and end-stop energy.
+    pub fn stored_energy(&self) -> f64 {
+        let c = self.coefficients();
+        let xi = self.xi();
+        let y_v = (Self::base_velocity(&c) * xi)[0];
+        let body = y_v + self.v;
+        let over = (self.z.abs() - self.ext.stroke_max).max(0.0);
+        let stop = if self.ext.stroke_max > 0.0 {
+            0.5 * self.ext.k_stop * over * over
+        } else {
+            0.0
+        };
+        0.5 * c.m * body * body + 0.5 * c.k * self.z * self.z + 0.5 * (c.m_eq - c.m) * self.v * self.v + stop
+    }
+
+    /// The quadratic forms of the energies in `regime`: `v^2` and the base's power.
+    fn forms(&self, c: &Coefficients, regime: Regime) -> (Mat, Mat) {
+        let mut e_v = Row::zeros();
+        e_v[V] = 1.0;
+        let body_acc = self.acceleration(c, regime) + Self::base_acceleration(c);
+        (
+            e_v.transpose() * e_v,
+            symmetric(&body_acc, &Self::base_velocity(c)) * c.m,
+        )
+    }
+
+    /// `exp(M tau)` and the Gram matrices of the forms in `regime`, from the
+    /// cache for the recurring lengths (the step and the scan).
+    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64) -> Piece {
+        let key = (regime, tau.to_bits(), self.r_load.to_bits());
+        if let Some((_, p)) = self.cache.iter().find(|(k, _)| *k == key) {
+            return p.clone();
+        }
+        let (q_v, q_in) = self.forms(c, regime);
+        let (phi, g_v) = van_loan(m, &q_v, tau);
+        let (_, g_in) = van_loan(m, &q_in, tau);
+        let p = Piece { phi, g_v, g_in };
+        if self.cache.len() >= 32 {
+            self.cache.remove(0);
+        }
+        self.cache.push((key, p.clone()));
+        p
+    }
+
+    /// Advances by `h > 0` seconds, exactly; the external acceleration moves
+    /// along its polynomial, the base velocity with it.
+    pub fn step(&mut self, h: f64) {
+        let c = self.coefficients();
+        let mut xi = self.xi();
+        let mut rows = Vec::with_capacity(6);
+        let mut remaining = h;
+        // A switch per bisection at least: bounded by the pieces a step has.
+        for _ in 0..1_000_000 {
+            let regime = self.regime;
+            let m = self.matrix(&c, regime);
+            self.exit_rows(&c, regime, &mut rows);
+            let length = remaining.min(scan_length(&m));
+            let piece = self.piece(&c, &m, regime, length);
+            let end = piece.phi * xi;
+            let outside = |x: &Vec9| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
+            if !outside(&end) {
+                let v2 = (xi.transpose() * piece.g_v * xi)[0];
+                let e_in = (xi.transpose() * piece.g_in * xi)[0];
+                self.accumulate(&c, &xi, &end, length, v2, e_in);
+                xi = end;
+                remaining -= length;
+            } else {
+                // Bisection on the earliest exit: no exit holds at 0.
+                let (mut lo, mut hi) = (0.0, length);
+                let mut at_hi = end;
+                while hi - lo > 1e-13 {
+                    let mid = 0.5 * (lo + hi);
+                    let x = exp(&m, mid) * xi;
+                    if outside(&x) {
+                        hi = mid;
+                        at_hi = x;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                let (q_v, q_in) = self.forms(&c, regime);
+                let v2 = (xi.transpose() * van_loan(&m, &q_v, hi).1 * xi)[0];
+                let e_in = (xi.transpose() * van_loan(&m, &q_in, hi).1 * xi)[0];
+                self.accumulate(&c, &xi, &at_hi, hi, v2, e_in);
+                xi = at_hi;
+                remaining -= hi;
+                let (exit, _) = rows
+                    .iter()
+                    .copied()
+                    .max_by(|a, b| (a.1 * xi)[0].total_cmp(&(b.1 * xi)[0]))
+                    .expect("an exit crossed");
+                self.regime = self.switch(&c, exit, &xi);
+                if self.regime.slide == 0 {
+                    xi[V] = 0.0;
+                }
+                self.switches += 1;
+            }
+            if remaining <= 1e-15 * h {
+                break;
+            }
+        }
+        // The phase follows absolute time, so that steps are independent.
+        self.time += h;
+        self.z = xi[Z];
+        self.v = xi[V];
+        self.v_base = xi[YV];
+        // The rates hold over one step, as in the linear stepper.
+        self.a_base = [xi[A], 0.0, 0.0];
+    }
+
+    /// Adds the energies of a piece of length `tau` in the current regime,
+    /// given its integrals of `v^2` and of the base's power.
+    fn accumulate(&mut self, c: &Coefficients, start: &Vec9, end: &Vec9, tau: f64, v2: f64, e_in: f64) {
+        let r = self.regime;
+        let (dz, z0, z1) = (end[Z] - start[Z], start[Z], end[Z]);
+        let e = &mut self.energies;
+        e.e_in += e_in;
+        if r.slide != 0 {
+            e.e_friction += self.ext.f_c * dz.abs() + self.ext.c_v * v2;
+        }
+        if r.stop != 0 {
+            if r.clipped {
+                // The clipped stop loses the spring energy it does not return.
+                let side = f64::from(r.stop);
+                let s = self.ext.stroke_max;
+                let over = |z: f64| z - side * s;
+                e.e_stop -= 0.5 * self.ext.k_stop * (over(z1) * over(z1) - over(z0) * over(z0));
+            } else {
+                e.e_stop += self.ext.c_stop * v2;
+            }
+        }
+        if r.conduct != 0 && r.slide != 0 {
+            // I = (K v - D chi) / R: integral I^2 and |I| from v^2, dz and tau.
+            let (k, d, chi) = (c.emf, c.threshold, f64::from(r.conduct));
+            let i2 = (k * k * v2 - 2.0 * k * d * chi * dz + d * d * tau) / (c.r_circuit * c.r_circuit);
+            let i_abs = (chi * k * dz - d * tau) / c.r_circuit;
+            e.e_int += self.params.r_int * i2;
+            match self.ext.load_type {
+                0 => e.e_load += self.r_load * i2,
+                1 => {
+                    e.e_load += self.r_load * i2;
+                    e.e_diode += 2.0 * self.ext.v_d * i_abs;
+                }
+                _ => {
+                    e.e_diode += 2.0 * self.ext.v_d * i_abs;
+                    e.e_bat += self.ext.v_bat * i_abs + self.ext.r_bat * i2;
+                }
+            }
+        }
+    }
+
+    /// Steps from `self.time` to `t_end` with steps of at most `max_step`.
+    pub fn advance_to(&mut self, t_end: f64, max_step: f64) {
+        while t_end - self.time > 1e-12 * t_end.abs().max(1.0) {
+            let h = (t_end - self.time).min(max_step);
+            self.step(h);
+        }
+    }
+
+    /// The sum of every dissipated, delivered and stored energy less the
+    /// stored energy at the start: equals `e_in` when the balance holds.
+    pub fn balance(&self, stored_at_start: f64) -> f64 {
+        let e = &self.energies;
+        e.e_load + e.e_int + e.e_friction + e.e_stop + e.e_diode + e.e_bat + self.stored_energy() - stored_at_start
+    }
+}
+
+/// `(a^T b + b^T a) / 2`.
+fn symmetric(a: &Row, b: &Row) -> Mat {
+    (a.transpose() * b + b.transpose() * a) * 0.5
+}
+
+/// Length of a scanning piece: a twentieth of a radian at the fastest rate of `m`.
+fn scan_length(m: &Mat) -> f64 {
+    // The stroke's pulsation sqrt(stiffness / m_eq), its damping rate and
+    // the excitation's pulsation bound how fast an exit function turns.
+    let rate = (m[(V, Z)].abs().sqrt())
+        .max(m[(V, V)].abs())
+        .max(m[(S, C)].abs())
+        .max(1e-3);
+    0.05 / rate
+}
+
+fn exp(m: &Mat, h: f64) -> Mat {
+    (m * h).exp()
+}
+
+/// `exp(M tau)` and `G = integral_0^tau exp(M s)^T Q exp(M s) ds`, so that
+/// `integral xi^T Q xi = xi0^T G xi0`, by Van Loan's block exponential taken
+/// on a short step and doubled back up.
+fn van_loan(m: &Mat, q: &Mat, tau: f64) -> (Mat, Mat) {
+    let norm = (0..N)
+        .map(|i| m.row(i).iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let mut doublings = 0;
+    let mut h0 = tau;
+    while norm * h0 > 0.5 && doublings < 200 {
+        h0 *= 0.5;
+        doublings += 1;
+    }
+    let mut block = Mat2::zeros();
+    block.fixed_view_mut::<N, N>(0, 0).copy_from(&(-m.transpose() * h0));
+    block.fixed_view_mut::<N, N>(0, N).copy_from(&(q * h0));
+    block.fixed_view_mut::<N, N>(N, N).copy_from(&(m * h0));
+    let e = block.exp();
+    let mut phi: Mat = e.fixed_view::<N, N>(N, N).into_owned();
+    let mut gram: Mat = phi.transpose() * e.fixed_view::<N, N>(0, N);
+    for _ in 0..doublings {
+        gram += phi.transpose() * gram * phi;
+        phi *= phi;
+    }
+    (phi, gram)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Harvester, Inputs};
+
+    const STICKY: Extensions = Extensions {
+        f_c: 300.0,
+        f_s: 400.0,
+        ..Extensions::OFF
+    };
+    const VISCOUS: Extensions = Extensions {
+        c_v: 50.0,
+        ..Extensions::OFF
+    };
+    const STOPS: Extensions = Extensions {
+        stroke_max: 0.05,
+        k_stop: 1e6,
+        c_stop: 500.0,
+        ..Extensions::OFF
+    };
+    const BRIDGE: Extensions = Extensions {
+        load_type: 1,
+        ..Extensions::OFF
+    };
+    const BATTERY: Extensions = Extensions {
+        load_type: 2,
+        ..Extensions::OFF
+    };
+    const ALL: Extensions = Extensions {
+        f_c: 300.0,
+        f_s: 400.0,
+        c_v: 50.0,
+        // The friction keeps the stroke within 1.8 mm.
+        stroke_max: 0.0015,
+        k_stop: 1e6,
+        c_stop: 500.0,
+        load_type: 2,
+        ..Extensions::OFF
+    };
+
+    fn run(ext: Extensions, step: f64, duration: f64) -> ExtendedHarvester {
+        let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+        h.advance_to(duration, step);
+        h
+    }
+
+    #[test]
+    fn checks_name_the_variable() {
+        let bad = [
+            (
+                Extensions {
+                    f_c: -1.0,
+                    ..Extensions::OFF
+                },
+                "F_c",
+            ),
+            (
+                Extensions {
+                    f_c: 2.0,
+                    f_s: 1.0,
+                    ..Extensions::OFF
+                },
+                "F_s",
+            ),
+            (
+                Extensions {
+                    v_bat: -12.0,
+                    ..Extensions::OFF
+                },
+                "V_bat",
+            ),
+            (
+                Extensions {
+                    stroke_max: 0.05,
+                    ..Extensions::OFF
+                },
+                "k_stop",
+            ),
+            (
+                Extensions {
+                    c_v: f64::NAN,
+                    ..Extensions::OFF
+                },
+                "c_v",
+            ),
+            (
+                Extensions {
+                    eta_g_back: 0.0,
+                    ..Extensions::OFF
+                },
+                "eta_g_back",
+            ),
+            (
+                Extensions {
+                    load_type: 3,
+                    ..Extensions::OFF
+                },
+                "load_type",
+            ),
+        ];
+        for (ext, name) in bad {
+            let why = ext.check().expect_err(name);
+            assert!(why.starts_with(name), "{why}");
+        }
+        for ext in [Extensions::OFF, STICKY, VISCOUS, STOPS, BRIDGE, BATTERY, ALL] {
+            assert_eq!(ext.check(), Ok(()));
+        }
+        assert!(Extensions::OFF.is_off() && !ALL.is_off());
+    }
+
+    #[test]
+    fn with_everything_off_it_is_the_linear_stepper() {
+        // Two exact integrations of one linear system: they differ by rounding.
+        let ext = run(Extensions::OFF, 1e-3, 2.0);
+        let mut lin = Harvester::new(Params::PAPER, Inputs::PAPER, 0.0);
+        lin.advance_to(2.0, 1e-3);
+        assert_eq!(ext.switches, 0);
+        assert!((ext.z - lin.z).abs() < 1e-12, "{} vs {}", ext.z, lin.z);
+        assert!((ext.v - lin.v).abs() < 1e-10, "{} vs {}", ext.v, lin.v);
+        let e = ext.energies;
+        assert!(
+            (e.e_load - lin.e_load).abs() < 1e-10 * lin.e_load,
+            "{} vs {}",
+            e.e_load,
+            lin.e_load
+        );
+        assert!((e.e_int - lin.e_int).abs() < 1e-10 * lin.e_int);
+    }
+
+    /// The energy balance over 20 s at 1 ms, relative to `E_in`.
+    fn imbalance(ext: Extensions) -> (f64, ExtendedHarvester) {
+        let start = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0).stored_energy();
+        let h = run(ext, 1e-3, 20.0);
+        ((h.balance(start) - h.energies.e_in).abs() / h.energies.e_in, h)
+    }
+
+    #[test]
+    fn energy_balances_for_each_extension_and_all_together() {
+        // Every energy is an exact integral (Van Loan or a closed form), and a
+        // switch is located to 1e-13 s: what is left is rounding, summed over
+        // 20 000 steps (a few 1e-12 of E_in).
+        for (name, ext) in [
+            ("off", Extensions::OFF),
+            ("viscous", VISCOUS),
+            ("sticky", STICKY),
+            ("stops", STOPS),
+            ("bridge", BRIDGE),
+            ("battery", BATTERY),
+            ("all", ALL),
+        ] {
+            let (error, h) = imbalance(ext);
+            assert!(error < 1e-9, "{name}: {error:e} of E_in = {}", h.energies.e_in);
+            let e = h.energies;
+            // Each extension's own sink takes energy.
+            let sink = match name {
+                "viscous" | "sticky" => e.e_friction,
+                "stops" => e.e_stop,
+                "bridge" => e.e_diode,
+                "battery" => e.e_bat,
+                "all" => e.e_friction.min(e.e_stop).min(e.e_bat),
+                _ => e.e_load,
+            };
+            assert!(sink > 0.0, "{name}: {e:?}");
+        }
+    }
+
+    /// The largest differences of z (relative to its largest value) and of
+    /// E_load (relative to its end value) between `ext` and the linear model
+    /// over 5 s at 1 ms.
+    fn departure(ext: Extensions) -> (f64, f64) {
+        let mut a = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+        let mut b = ExtendedHarvester::new(Params::PAPER, Extensions::OFF, Inputs::PAPER.r_load, 0.0);
+        let (mut dz, mut z_max) = (0.0f64, 0.0f64);
+        for _ in 0..5000 {
+            a.step(1e-3);
+            b.step(1e-3);
+            dz = dz.max((a.z - b.z).abs());
+            z_max = z_max.max(b.z.abs());
+        }
+        let de = (a.energies.e_load - b.energies.e_load).abs() / b.energies.e_load;
+        (dz / z_max, de)
+    }
+
+    #[test]
+    fn small_friction_and_wide_stops_converge_to_the_linear_model() {
+        // Friction forces of size F perturb the response by O(F / (m A w^2))
+        // (440 N here): ten times less friction, about ten times closer.
+        for make in [
+            |x: f64| Extensions {
+                f_c: x,
+                f_s: 1.5 * x,
+                ..Extensions::OFF
+            },
+            |x: f64| Extensions {
+                c_v: x,
+                ..Extensions::OFF
+            },
+        ] {
+            let (dz1, de1) = departure(make(1.0));
+            let (dz2, de2) = departure(make(0.1));
+            assert!(dz1 < 0.05 && de1 < 0.05, "{dz1:e} {de1:e}");
+            for (big, small) in [(dz1, dz2), (de1, de2)] {
+                let ratio = small / big;
+                assert!(ratio > 0.05 && ratio < 0.2, "{big:e} -> {small:e}");
+            }
+        }
+        // Stops beyond the largest stroke (0.23 m at 490 Ohm) are never hit.
+        let (dz, de) = departure(Extensions {
+            stroke_max: 1.0,
+            k_stop: 1e6,
+            c_stop: 500.0,
+            ..Extensions::OFF
+        });
+        assert!(dz < 1e-12 && de < 1e-12, "{dz:e} {de:e}");
+    }
+
+    #[test]
+    fn sticking_is_a_regime() {
+        // With 400 N of static friction against the 440 N the sine drives
+        // the mass with, the rod stops and sticks for a while (74 ms in 2 s).
+        let mut h = ExtendedHarvester::new(Params::PAPER, STICKY, Inputs::PAPER.r_load, 0.0);
+        let mut stuck_time = 0.0;
+        for _ in 0..2000 {
+            h.step(1e-3);
+            if h.regime.slide == 0 {
+                stuck_time += 1e-3;
+                assert_eq!(h.v, 0.0);
+            }
+        }
+        assert!(stuck_time > 0.02 && stuck_time < 1.9, "{stuck_time}");
+        assert!(h.switches > 10, "{}", h.switches);
+    }
+
+    #[test]
+    fn the_communication_step_does_not_matter() {
+        for (name, ext) in [("sticky", STICKY), ("stops", STOPS), ("battery", BATTERY), ("all", ALL)] {
+            let runs = [run(ext, 1e-3, 20.0), run(ext, 1e-2, 20.0), run(ext, 20.0, 20.0)];
+            let scale_z = 0.05;
+            let scale_v = scale_z * Params::PAPER.excitation_pulsation();
+            let scale_e = runs[0].energies.e_in;
+            for r in &runs[1..] {
+                let (a, b) = (&runs[0], r);
+                assert!((a.z - b.z).abs() < 1e-9 * scale_z, "{name}: z {} vs {}", a.z, b.z);
+                assert!((a.v - b.v).abs() < 1e-9 * scale_v, "{name}: v {} vs {}", a.v, b.v);
+                let (ea, eb) = (a.energies, b.energies);
+                for (x, y) in [
+                    (ea.e_in, eb.e_in),
+                    (ea.e_load, eb.e_load),
+                    (ea.e_friction, eb.e_friction),
+                    (ea.e_stop, eb.e_stop),
+                    (ea.e_bat, eb.e_bat),
+                ] {
+                    assert!((x - y).abs() < 1e-9 * scale_e, "{name}: {ea:?} vs {eb:?}");
+                }
+            }
+        }
+    }
+}
