@@ -5,34 +5,36 @@
 //! In every regime (sliding up or down or stuck; free, on a stop or leaving it;
 //! bridge blocking or conducting either way) the model with its excitation is
 //! the affine-linear system `xi' = M_r xi` with
-//! `xi = [z, v, y_v, sin(w t), cos(w t), 1, a, a', a'']` (`y_v` the external
+//! `xi = [z, v, I, y_v, sin(w t), cos(w t), 1, a, a', a'']` (`y_v` the external
 //! base velocity, whose rate is the external acceleration `a`). A step is
 //! `exp(M_r h)`; each regime's boundary is a linear function `g . xi` of the
 //! state, scanned on the exact solution and located by bisection to 1e-13 s,
 //! after which the step goes on in the next regime. The energies are
 //! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential.
 //!
-//! Not yet here (see the issue): the power-flow efficiency model and the coil
-//! inductance.
+//! With a coil inductance the current is a state of `xi` too. Not yet here
+//! (see the issue): the power-flow efficiency model.
 
 use super::Params;
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 
-const N: usize = 9;
+const N: usize = 10;
 const Z: usize = 0;
 const V: usize = 1;
-const YV: usize = 2;
-const S: usize = 3;
-const C: usize = 4;
-const ONE: usize = 5;
-const A: usize = 6;
-const A1: usize = 7;
-const A2: usize = 8;
+/// The coil current, a state with an inductance (else computed, and unused).
+const I: usize = 2;
+const YV: usize = 3;
+const S: usize = 4;
+const C: usize = 5;
+const ONE: usize = 6;
+const A: usize = 7;
+const A1: usize = 8;
+const A2: usize = 9;
 
 type Mat = SMatrix<f64, N, N>;
 type Mat2 = SMatrix<f64, { 2 * N }, { 2 * N }>;
-type Vec9 = SMatrix<f64, N, 1>;
+type Vec10 = SMatrix<f64, N, 1>;
 type Row = SMatrix<f64, 1, N>;
 
 /// The extensions' parameters. [`Extensions::OFF`] is the paper's model.
@@ -56,7 +58,7 @@ pub struct Extensions {
     pub k_stop: f64,
     /// End-stop damping, N s/m.
     pub c_stop: f64,
-    /// Coil inductance, H (not implemented yet: 0 only).
+    /// Coil inductance, H (0: the current is algebraic).
     pub l_coil: f64,
     /// 0: resistor; 1: diode bridge into the resistor; 2: diode bridge into a battery.
     pub load_type: i32,
@@ -143,9 +145,6 @@ impl Extensions {
         if self.efficiency_model == 1 {
             return Err("efficiency_model = 1 (power flow) is not implemented yet".into());
         }
-        if self.l_coil > 0.0 {
-            return Err(format!("L_coil = {} > 0 is not implemented yet", self.l_coil));
-        }
         Ok(())
     }
 }
@@ -206,6 +205,7 @@ struct Coefficients {
     r_circuit: f64,
     /// Bridge threshold: 2 V_d (plus V_bat), V.
     threshold: f64,
+    l_coil: f64,
     w: f64,
     amplitude: f64,
 }
@@ -223,6 +223,8 @@ pub struct ExtendedHarvester {
     pub time: f64,
     pub z: f64,
     pub v: f64,
+    /// Coil current, A (a state with an inductance only).
+    pub current: f64,
     pub regime: Regime,
     pub energies: Energies,
     /// Regime switches since the start.
@@ -236,6 +238,7 @@ pub struct ExtendedHarvester {
 struct Piece {
     phi: Mat,
     g_v: Mat,
+    g_i: Mat,
     g_in: Mat,
 }
 
@@ -270,6 +273,7 @@ impl ExtendedHarvester {
             time: start_time,
             z: params.z0,
             v: params.v0,
+            current: 0.0,
             regime: Regime {
                 slide: 1,
                 stop: 0,
@@ -300,15 +304,16 @@ impl ExtendedHarvester {
             force_per_current: p.k_t * g,
             r_circuit,
             threshold,
+            l_coil: self.ext.l_coil,
             w: p.excitation_pulsation(),
             amplitude: p.amplitude,
         }
     }
 
-    fn xi(&self) -> Vec9 {
+    fn xi(&self) -> Vec10 {
         let (s, c) = (self.coefficients().w * self.time).sin_cos();
         let [a, a1, a2] = self.a_base;
-        Vec9::from_column_slice(&[self.z, self.v, self.v_base, s, c, 1.0, a, a1, a2])
+        Vec10::from_column_slice(&[self.z, self.v, self.current, self.v_base, s, c, 1.0, a, a1, a2])
     }
 
     /// The base acceleration `y''` as a row.
@@ -339,7 +344,9 @@ impl ExtendedHarvester {
     /// Current row in a conducting regime (the plain resistor included).
     fn current(&self, c: &Coefficients, conduct: i8) -> Row {
         let mut r = Row::zeros();
-        if conduct != 0 {
+        if c.l_coil > 0.0 {
+            r[I] = 1.0;
+        } else if conduct != 0 {
             r[V] = c.emf / c.r_circuit;
             r[ONE] = -f64::from(conduct) * c.threshold / c.r_circuit;
         }
@@ -350,6 +357,10 @@ impl ExtendedHarvester {
     fn driving_force(&self, c: &Coefficients, regime: Regime) -> Row {
         let mut r = -Self::base_acceleration(c) * c.m;
         r[Z] -= c.k;
+        if c.l_coil > 0.0 {
+            // A current through the coil keeps its torque at rest.
+            r[I] -= c.force_per_current;
+        }
         if regime.stop != 0 && !regime.clipped {
             let mut stop = self.stop_force(regime.stop);
             stop[V] = 0.0;
@@ -379,6 +390,12 @@ impl ExtendedHarvester {
         if regime.slide != 0 {
             m[(Z, V)] = 1.0;
             m.set_row(V, &self.acceleration(c, regime));
+        }
+        if c.l_coil > 0.0 && regime.conduct != 0 {
+            // L I' = V - D chi - R I.
+            m[(I, V)] = c.emf / c.l_coil;
+            m[(I, ONE)] = -f64::from(regime.conduct) * c.threshold / c.l_coil;
+            m[(I, I)] = -c.r_circuit / c.l_coil;
         }
         m[(YV, A)] = 1.0;
         m[(S, C)] = c.w;
@@ -450,7 +467,7 @@ impl ExtendedHarvester {
     }
 
     /// The regime that holds at `xi` from scratch (at the start of a run).
-    fn classify(&self, xi: &Vec9) -> Regime {
+    fn classify(&self, xi: &Vec10) -> Regime {
         let c = self.coefficients();
         let (z, v) = (xi[Z], xi[V]);
         let s = self.ext.stroke_max;
@@ -492,7 +509,7 @@ impl ExtendedHarvester {
     }
 
     /// The regime after `exit` at `xi`.
-    fn switch(&self, c: &Coefficients, exit: Exit, xi: &Vec9) -> Regime {
+    fn switch(&self, c: &Coefficients, exit: Exit, xi: &Vec10) -> Regime {
         let mut r = self.regime;
         match exit {
             Exit::Halt => {
@@ -534,18 +551,28 @@ impl ExtendedHarvester {
         } else {
             0.0
         };
-        0.5 * c.m * body * body + 0.5 * c.k * self.z * self.z + 0.5 * (c.m_eq - c.m) * self.v * self.v + stop
+        let magnetic = 0.5 * c.l_coil * self.current * self.current;
+        0.5 * c.m * body * body + 0.5 * c.k * self.z * self.z + 0.5 * (c.m_eq - c.m) * self.v * self.v + stop + magnetic
     }
 
     /// The quadratic forms of the energies in `regime`: `v^2` and the base's power.
-    fn forms(&self, c: &Coefficients, regime: Regime) -> (Mat, Mat) {
-        let mut e_v = Row::zeros();
+    fn forms(&self, c: &Coefficients, regime: Regime) -> [Mat; 3] {
+        let (mut e_v, mut e_i) = (Row::zeros(), Row::zeros());
         e_v[V] = 1.0;
+        e_i[I] = 1.0;
         let body_acc = self.acceleration(c, regime) + Self::base_acceleration(c);
-        (
+        [
             e_v.transpose() * e_v,
+            e_i.transpose() * e_i,
             symmetric(&body_acc, &Self::base_velocity(c)) * c.m,
-        )
+        ]
+    }
+
+    /// `integral v^2`, `integral I^2` (the state's; with an inductance) and
+    /// the base's work over `tau` from `xi`.
+    fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> [f64; 3] {
+        self.forms(c, regime)
+            .map(|q| (xi.transpose() * van_loan(m, &q, tau).1 * xi)[0])
     }
 
     /// `exp(M tau)` and the Gram matrices of the forms in `regime`, from the
@@ -555,10 +582,15 @@ impl ExtendedHarvester {
         if let Some((_, p)) = self.cache.iter().find(|(k, _)| *k == key) {
             return p.clone();
         }
-        let (q_v, q_in) = self.forms(c, regime);
+        let [q_v, q_i, q_in] = self.forms(c, regime);
         let (phi, g_v) = van_loan(m, &q_v, tau);
+        let g_i = if c.l_coil > 0.0 {
+            van_loan(m, &q_i, tau).1
+        } else {
+            Mat::zeros()
+        };
         let (_, g_in) = van_loan(m, &q_in, tau);
-        let p = Piece { phi, g_v, g_in };
+        let p = Piece { phi, g_v, g_i, g_in };
         if self.cache.len() >= 32 {
             self.cache.remove(0);
         }
@@ -581,11 +613,11 @@ impl ExtendedHarvester {
             let length = remaining.min(scan_length(&m));
             let piece = self.piece(&c, &m, regime, length);
             let end = piece.phi * xi;
-            let outside = |x: &Vec9| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
+            let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
             if !outside(&end) {
-                let v2 = (xi.transpose() * piece.g_v * xi)[0];
-                let e_in = (xi.transpose() * piece.g_in * xi)[0];
-                self.accumulate(&c, &xi, &end, length, v2, e_in);
+                let quadratic = |g: &Mat| (xi.transpose() * g * xi)[0];
+                let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in)];
+                self.accumulate(&c, &xi, &end, length, integrals);
                 xi = end;
                 remaining -= length;
             } else {
@@ -602,10 +634,8 @@ impl ExtendedHarvester {
                         lo = mid;
                     }
                 }
-                let (q_v, q_in) = self.forms(&c, regime);
-                let v2 = (xi.transpose() * van_loan(&m, &q_v, hi).1 * xi)[0];
-                let e_in = (xi.transpose() * van_loan(&m, &q_in, hi).1 * xi)[0];
-                self.accumulate(&c, &xi, &at_hi, hi, v2, e_in);
+                let integrals = self.integrals(&c, &m, regime, &xi, hi);
+                self.accumulate(&c, &xi, &at_hi, hi, integrals);
                 xi = at_hi;
                 remaining -= hi;
                 let (exit, _) = rows
@@ -617,6 +647,9 @@ impl ExtendedHarvester {
                 if self.regime.slide == 0 {
                     xi[V] = 0.0;
                 }
+                if self.regime.conduct == 0 {
+                    xi[I] = 0.0;
+                }
                 self.switches += 1;
             }
             if remaining <= 1e-15 * h {
@@ -627,6 +660,7 @@ impl ExtendedHarvester {
         self.time += h;
         self.z = xi[Z];
         self.v = xi[V];
+        self.current = xi[I];
         self.v_base = xi[YV];
         // The rates hold over one step, as in the linear stepper.
         self.a_base = [xi[A], 0.0, 0.0];
@@ -634,7 +668,8 @@ impl ExtendedHarvester {
 
     /// Adds the energies of a piece of length `tau` in the current regime,
     /// given its integrals of `v^2` and of the base's power.
-    fn accumulate(&mut self, c: &Coefficients, start: &Vec9, end: &Vec9, tau: f64, v2: f64, e_in: f64) {
+    fn accumulate(&mut self, c: &Coefficients, start: &Vec10, end: &Vec10, tau: f64, integrals: [f64; 3]) {
+        let [v2, i2_state, e_in] = integrals;
         let r = self.regime;
         let (dz, z0, z1) = (end[Z] - start[Z], start[Z], end[Z]);
         let e = &mut self.energies;
@@ -653,11 +688,20 @@ impl ExtendedHarvester {
                 e.e_stop += self.ext.c_stop * v2;
             }
         }
-        if r.conduct != 0 && r.slide != 0 {
-            // I = (K v - D chi) / R: integral I^2 and |I| from v^2, dz and tau.
+        let inductive = c.l_coil > 0.0;
+        if r.conduct != 0 && (r.slide != 0 || inductive) {
             let (k, d, chi) = (c.emf, c.threshold, f64::from(r.conduct));
-            let i2 = (k * k * v2 - 2.0 * k * d * chi * dz + d * d * tau) / (c.r_circuit * c.r_circuit);
-            let i_abs = (chi * k * dz - d * tau) / c.r_circuit;
+            let (i2, i_abs) = if inductive {
+                // L dI = K dz - D chi tau - R integral I.
+                let di = end[I] - start[I];
+                (i2_state, chi * (k * dz - d * chi * tau - c.l_coil * di) / c.r_circuit)
+            } else {
+                // I = (K v - D chi) / R: integral I^2 and |I| from v^2, dz and tau.
+                (
+                    (k * k * v2 - 2.0 * k * d * chi * dz + d * d * tau) / (c.r_circuit * c.r_circuit),
+                    (chi * k * dz - d * tau) / c.r_circuit,
+                )
+            };
             e.e_int += self.params.r_int * i2;
             match self.ext.load_type {
                 0 => e.e_load += self.r_load * i2,
@@ -696,12 +740,10 @@ fn symmetric(a: &Row, b: &Row) -> Mat {
 
 /// Length of a scanning piece: a twentieth of a radian at the fastest rate of `m`.
 fn scan_length(m: &Mat) -> f64 {
-    // The stroke's pulsation sqrt(stiffness / m_eq), its damping rate and
-    // the excitation's pulsation bound how fast an exit function turns.
-    let rate = (m[(V, Z)].abs().sqrt())
-        .max(m[(V, V)].abs())
-        .max(m[(S, C)].abs())
-        .max(1e-3);
+    // The stroke's pulsation sqrt(stiffness / m_eq) and the excitation's
+    // bound how fast an exit function turns back. Damping (mechanical, or the
+    // coil's R / L) only makes it monotone faster: not scanned for.
+    let rate = (m[(V, Z)].abs().sqrt()).max(m[(S, C)].abs()).max(1e-3);
     0.05 / rate
 }
 
@@ -764,6 +806,16 @@ mod tests {
         load_type: 2,
         ..Extensions::OFF
     };
+    /// An electrical time constant L / R of 20 us at 490 Ohm.
+    const COIL: Extensions = Extensions {
+        l_coil: 0.01,
+        ..Extensions::OFF
+    };
+    const COIL_BATTERY: Extensions = Extensions {
+        l_coil: 0.01,
+        load_type: 2,
+        ..Extensions::OFF
+    };
     const ALL: Extensions = Extensions {
         f_c: 300.0,
         f_s: 400.0,
@@ -773,6 +825,7 @@ mod tests {
         k_stop: 1e6,
         c_stop: 500.0,
         load_type: 2,
+        l_coil: 0.01,
         ..Extensions::OFF
     };
 
@@ -840,7 +893,17 @@ mod tests {
             let why = ext.check().expect_err(name);
             assert!(why.starts_with(name), "{why}");
         }
-        for ext in [Extensions::OFF, STICKY, VISCOUS, STOPS, BRIDGE, BATTERY, ALL] {
+        for ext in [
+            Extensions::OFF,
+            STICKY,
+            VISCOUS,
+            STOPS,
+            BRIDGE,
+            BATTERY,
+            COIL,
+            COIL_BATTERY,
+            ALL,
+        ] {
             assert_eq!(ext.check(), Ok(()));
         }
         assert!(Extensions::OFF.is_off() && !ALL.is_off());
@@ -884,6 +947,8 @@ mod tests {
             ("stops", STOPS),
             ("bridge", BRIDGE),
             ("battery", BATTERY),
+            ("coil", COIL),
+            ("coil and battery", COIL_BATTERY),
             ("all", ALL),
         ] {
             let (error, h) = imbalance(ext);
@@ -894,7 +959,7 @@ mod tests {
                 "viscous" | "sticky" => e.e_friction,
                 "stops" => e.e_stop,
                 "bridge" => e.e_diode,
-                "battery" => e.e_bat,
+                "battery" | "coil and battery" => e.e_bat,
                 "all" => e.e_friction.min(e.e_stop).min(e.e_bat),
                 _ => e.e_load,
             };
@@ -942,6 +1007,18 @@ mod tests {
                 assert!(ratio > 0.05 && ratio < 0.2, "{big:e} -> {small:e}");
             }
         }
+        // The coil lags the current by L / (R_int + R_load): at first order in L.
+        let coil = |l: f64| Extensions {
+            l_coil: l,
+            ..Extensions::OFF
+        };
+        let (dz1, de1) = departure(coil(0.01));
+        let (dz2, de2) = departure(coil(0.001));
+        assert!(dz1 < 0.01 && de1 < 0.01, "{dz1:e} {de1:e}");
+        for (big, small) in [(dz1, dz2), (de1, de2)] {
+            let ratio = small / big;
+            assert!(ratio > 0.08 && ratio < 0.12, "coil: {big:e} -> {small:e}");
+        }
         // Stops beyond the largest stroke (0.23 m at 490 Ohm) are never hit.
         let (dz, de) = departure(Extensions {
             stroke_max: 1.0,
@@ -971,7 +1048,13 @@ mod tests {
 
     #[test]
     fn the_communication_step_does_not_matter() {
-        for (name, ext) in [("sticky", STICKY), ("stops", STOPS), ("battery", BATTERY), ("all", ALL)] {
+        for (name, ext) in [
+            ("sticky", STICKY),
+            ("stops", STOPS),
+            ("battery", BATTERY),
+            ("coil and battery", COIL_BATTERY),
+            ("all", ALL),
+        ] {
             let runs = [run(ext, 1e-3, 20.0), run(ext, 1e-2, 20.0), run(ext, 20.0, 20.0)];
             let scale_z = 0.05;
             let scale_v = scale_z * Params::PAPER.excitation_pulsation();
