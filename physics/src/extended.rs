@@ -1076,4 +1076,56 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn agrees_with_the_scipy_reference() {
+        // python/ehsa_fmu/extended_reference.py: solve_ivp (DOP853, rtol 1e-12)
+        // with event functions, restarted at each switch. Its error, a few
+        // 1e-10 of each scale over 2 s, and the 1e-13 s switch location leave
+        // 1e-7 of the scale (z: 0.05 m, v: 2 m/s, energies: E_in) as margin.
+        let table = include_str!("../tests/data/extended_reference.txt");
+        let cases = [
+            ("sticky", STICKY),
+            ("stops", STOPS),
+            ("battery", BATTERY),
+            (
+                "coil_battery",
+                Extensions {
+                    l_coil: 0.1,
+                    load_type: 2,
+                    ..Extensions::OFF
+                },
+            ),
+        ];
+        let mut compared = 0;
+        for (name, ext) in cases {
+            let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+            for line in table.lines().filter(|l| l.split(' ').next() == Some(name)) {
+                let x: Vec<f64> = line.split(' ').skip(1).map(|w| w.parse().expect("a number")).collect();
+                h.advance_to(x[0], 1e-3);
+                let e = h.energies;
+                let ours = [
+                    h.z,
+                    h.v,
+                    e.e_in,
+                    e.e_load,
+                    e.e_int,
+                    e.e_friction,
+                    e.e_stop,
+                    e.e_diode,
+                    e.e_bat,
+                ];
+                let scales = [0.05, 2.0, x[3], x[3], x[3], x[3], x[3], x[3], x[3]];
+                for (k, (a, b)) in ours.iter().zip(&x[1..]).enumerate() {
+                    assert!(
+                        (a - b).abs() < 1e-7 * scales[k],
+                        "{name} at {} s, column {k}: {a} vs {b}",
+                        x[0]
+                    );
+                }
+                compared += 1;
+            }
+        }
+        assert_eq!(compared, 16);
+    }
 }
