@@ -1,0 +1,110 @@
+//! Speed of the extended stepper against the linear one, on the physics alone:
+//!
+//! ```text
+//! cargo run --release -p ehsa_physics --example bench_extended
+//! ```
+//!
+//! A 20-s run from rest at 1-ms steps, best and median of several repetitions,
+//! for the linear stepper (the paper's model, what the FMU runs today), the
+//! extended stepper with everything off, each extension alone and all together.
+//! The issue asks for at most 5x the linear model with the extensions on.
+
+use ehsa_physics::extended::{ExtendedHarvester, Extensions};
+use ehsa_physics::{Harvester, Inputs, Params};
+use std::hint::black_box;
+use std::time::Instant;
+
+const REPETITIONS: usize = 7;
+
+/// Best and median seconds of `f` over [`REPETITIONS`] runs.
+fn time(mut f: impl FnMut()) -> (f64, f64) {
+    let mut t: Vec<f64> = (0..REPETITIONS)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64()
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    (t[0], t[REPETITIONS / 2])
+}
+
+fn main() {
+    let r_load = Inputs::PAPER.r_load;
+    let (best, median) = time(|| {
+        let mut h = Harvester::new(Params::PAPER, Inputs::PAPER, 0.0);
+        for _ in 0..20_000 {
+            h.step(1e-3);
+        }
+        black_box(h.z);
+    });
+    println!(
+        "{:<22} best {:>9.3} ms  median {:>9.3} ms",
+        "linear stepper",
+        best * 1e3,
+        median * 1e3
+    );
+    let linear = best;
+    let off = Extensions::OFF;
+    let cases = [
+        ("extended, all off", off),
+        ("viscous c_v = 50", Extensions { c_v: 50.0, ..off }),
+        (
+            "friction 300/400 N",
+            Extensions {
+                f_c: 300.0,
+                f_s: 400.0,
+                ..off
+            },
+        ),
+        (
+            "stops +-50 mm",
+            Extensions {
+                stroke_max: 0.05,
+                k_stop: 1e6,
+                c_stop: 500.0,
+                ..off
+            },
+        ),
+        ("12 V battery", Extensions { load_type: 2, ..off }),
+        (
+            "coil 0.01 H, battery",
+            Extensions {
+                l_coil: 0.01,
+                load_type: 2,
+                ..off
+            },
+        ),
+        (
+            "all together",
+            Extensions {
+                f_c: 300.0,
+                f_s: 400.0,
+                c_v: 50.0,
+                stroke_max: 0.0015,
+                k_stop: 1e6,
+                c_stop: 500.0,
+                load_type: 2,
+                l_coil: 0.01,
+                ..off
+            },
+        ),
+    ];
+    for (name, ext) in cases {
+        let mut switches = 0;
+        let (best, median) = time(|| {
+            let mut h = ExtendedHarvester::new(Params::PAPER, ext, r_load, 0.0);
+            for _ in 0..20_000 {
+                h.step(1e-3);
+            }
+            switches = h.switches;
+            black_box(h.z);
+        });
+        println!(
+            "{name:<22} best {:>9.3} ms  median {:>9.3} ms  {:>6.1}x linear  {switches} switches",
+            best * 1e3,
+            median * 1e3,
+            best / linear
+        );
+    }
+}
