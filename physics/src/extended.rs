@@ -577,7 +577,7 @@ impl ExtendedHarvester {
 
     /// `exp(M tau)` and the Gram matrices of the forms in `regime`, from the
     /// cache for the recurring lengths (the step and the scan).
-    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64) -> Piece {
+    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64, recurring: bool) -> Piece {
         let key = (regime, tau.to_bits(), self.r_load.to_bits());
         if let Some((_, p)) = self.cache.iter().find(|(k, _)| *k == key) {
             return p.clone();
@@ -591,6 +591,10 @@ impl ExtendedHarvester {
         };
         let (_, g_in) = van_loan(m, &q_in, tau);
         let p = Piece { phi, g_v, g_i, g_in };
+        if !recurring {
+            // The rest of a step after a switch: not seen again.
+            return p;
+        }
         if self.cache.len() >= 32 {
             self.cache.remove(0);
         }
@@ -610,8 +614,9 @@ impl ExtendedHarvester {
             let regime = self.regime;
             let m = self.matrix(&c, regime);
             self.exit_rows(&c, regime, &mut rows);
-            let length = remaining.min(scan_length(&m));
-            let piece = self.piece(&c, &m, regime, length);
+            let scan = scan_length(&m);
+            let length = remaining.min(scan);
+            let piece = self.piece(&c, &m, regime, length, length == scan || remaining == h);
             let end = piece.phi * xi;
             let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
             if !outside(&end) {
@@ -621,28 +626,21 @@ impl ExtendedHarvester {
                 xi = end;
                 remaining -= length;
             } else {
-                // Bisection on the earliest exit: no exit holds at 0.
-                let (mut lo, mut hi) = (0.0, length);
-                let mut at_hi = end;
-                while hi - lo > 1e-13 {
-                    let mid = 0.5 * (lo + hi);
-                    let x = exp(&m, mid) * xi;
-                    if outside(&x) {
-                        hi = mid;
-                        at_hi = x;
-                    } else {
-                        lo = mid;
-                    }
-                }
+                // Each exit that holds at the end crossed once in the piece
+                // (the scan's premise): the earliest crossing is the switch.
+                let (exit, hi, at_hi) = rows
+                    .iter()
+                    .filter(|(_, g)| (g * end)[0] > 0.0)
+                    .map(|&(exit, g)| {
+                        let (tau, x) = locate(&m, &xi, &g, length, &end);
+                        (exit, tau, x)
+                    })
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .expect("an exit crossed");
                 let integrals = self.integrals(&c, &m, regime, &xi, hi);
                 self.accumulate(&c, &xi, &at_hi, hi, integrals);
                 xi = at_hi;
                 remaining -= hi;
-                let (exit, _) = rows
-                    .iter()
-                    .copied()
-                    .max_by(|a, b| (a.1 * xi)[0].total_cmp(&(b.1 * xi)[0]))
-                    .expect("an exit crossed");
                 self.regime = self.switch(&c, exit, &xi);
                 if self.regime.slide == 0 {
                     xi[V] = 0.0;
@@ -745,6 +743,49 @@ fn scan_length(m: &Mat) -> f64 {
     // coil's R / L) only makes it monotone faster: not scanned for.
     let rate = (m[(V, Z)].abs().sqrt()).max(m[(S, C)].abs()).max(1e-3);
     0.05 / rate
+}
+
+/// Where `g . xi(tau)` crosses 0 upwards in `(0, length]`, given that it is
+/// <= 0 at 0 and > 0 at `length` (`end`): a time within 1e-13 s after the
+/// crossing, where `g` is > 0, and the state there. Newton's method on the
+/// exact solution (`d/dtau g . xi = g . M xi`), kept inside the bracket by
+/// bisection; once converged, the bracket is closed by probing 1e-13 s back.
+fn locate(m: &Mat, xi: &Vec10, g: &Row, length: f64, end: &Vec10) -> (f64, Vec10) {
+    const WIDTH: f64 = 1e-13;
+    let (g0, g1) = ((g * xi)[0], (g * end)[0]);
+    let (mut lo, mut hi, mut at_hi) = (0.0, length, *end);
+    // Regula falsi for the first guess.
+    let mut t = (length * (-g0) / (g1 - g0)).clamp(0.0, length);
+    for _ in 0..200 {
+        if hi - lo <= WIDTH {
+            break;
+        }
+        let x = exp(m, t) * xi;
+        let gt = (g * x)[0];
+        if gt > 0.0 {
+            hi = t;
+            at_hi = x;
+        } else {
+            lo = t;
+        }
+        let next = t - gt / (g * (m * x))[0];
+        t = if (next - t).abs() < 0.5 * WIDTH {
+            // At the root to rounding: probe just across it.
+            if gt > 0.0 {
+                (t - 0.9 * WIDTH).max(lo)
+            } else {
+                (t + 0.9 * WIDTH).min(hi)
+            }
+        } else if next > lo && next < hi {
+            next
+        } else {
+            0.5 * (lo + hi)
+        };
+        if t <= lo || t >= hi {
+            t = 0.5 * (lo + hi);
+        }
+    }
+    (hi, at_hi)
 }
 
 fn exp(m: &Mat, h: f64) -> Mat {
