@@ -1,4 +1,4 @@
-//! The opt-in extensions of the BS-EHSA (docs/model-notes.md, Sect. "Extensions"):
+//! The opt-in extensions of the BS-EHSA (docs/model-notes.md, Sect. 9):
 //! viscous and Coulomb friction with sticking, end stops, and a diode bridge into
 //! the resistor or into a battery, integrated exactly by regimes.
 //!
@@ -8,8 +8,8 @@
 //! `xi = [z, v, I, y_v, sin(w t), cos(w t), 1, a, a', a'']` (`y_v` the external
 //! base velocity, whose rate is the external acceleration `a`). A step is
 //! `exp(M_r h)`; each regime's boundary is a linear function `g . xi` of the
-//! state, scanned on the exact solution and located by bisection to 1e-13 s,
-//! after which the step goes on in the next regime. The energies are
+//! state, scanned on the exact solution and located by Newton's method in a
+//! bisection bracket to 1e-13 s, after which the step goes on in the next regime. The energies are
 //! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential.
 //!
 //! With a coil inductance the current is a state of `xi` too. Not yet here
@@ -609,7 +609,7 @@ impl ExtendedHarvester {
         let mut xi = self.xi();
         let mut rows = Vec::with_capacity(6);
         let mut remaining = h;
-        // A switch per bisection at least: bounded by the pieces a step has.
+        // Bounded by the pieces of a step: a scan length or a switch each.
         for _ in 0..1_000_000 {
             let regime = self.regime;
             let m = self.matrix(&c, regime);
