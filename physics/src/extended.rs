@@ -1169,4 +1169,34 @@ mod tests {
         }
         assert_eq!(compared, 16);
     }
+
+    #[test]
+    fn external_base_motion_keeps_the_balance() {
+        // The base driven from the inputs only (A = 0): the acceleration as a
+        // quadratic polynomial per step (value, rate and second rate of
+        // -20 sin(5 t)), the base velocity following it. The balance holds for
+        // the motion the model integrates, whatever the polynomial's error.
+        let params = Params {
+            amplitude: 0.0,
+            ..Params::PAPER
+        };
+        for ext in [STICKY, STOPS, COIL_BATTERY, ALL] {
+            let mut h = ExtendedHarvester::new(params, ext, Inputs::PAPER.r_load, 0.0);
+            h.v_base = 4.0; // 4 cos(5 t), whose rate is the acceleration
+            let start = h.stored_energy();
+            for i in 0..5000 {
+                let t = i as f64 * 1e-3;
+                let (s, c) = (5.0 * t).sin_cos();
+                h.a_base = [-20.0 * s, -100.0 * c, 500.0 * s];
+                h.step(1e-3);
+            }
+            // The body starts with 192 J, which it may give back: E_in may be
+            // negative, so that is the scale.
+            let e_in = h.energies.e_in;
+            let error = (h.balance(start) - e_in).abs();
+            assert!(error < 1e-9 * start, "{ext:?}: {error:e} of {start} J");
+            // The carried base velocity follows 4 cos(5 t) to the polynomial's error.
+            assert!((h.v_base - 4.0 * (25.0f64).cos()).abs() < 1e-6, "{}", h.v_base);
+        }
+    }
 }
