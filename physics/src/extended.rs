@@ -609,6 +609,7 @@ impl ExtendedHarvester {
         let mut xi = self.xi();
         let mut rows = Vec::with_capacity(6);
         let mut remaining = h;
+        let mut switched = false;
         // Bounded by the pieces of a step: a scan length or a switch each.
         for _ in 0..1_000_000 {
             let regime = self.regime;
@@ -616,7 +617,8 @@ impl ExtendedHarvester {
             self.exit_rows(&c, regime, &mut rows);
             let scan = scan_length(&m);
             let length = remaining.min(scan);
-            let piece = self.piece(&c, &m, regime, length, length == scan || remaining == h);
+            // Before a switch the lengths recur step after step; after one, not.
+            let piece = self.piece(&c, &m, regime, length, length == scan || !switched);
             let end = piece.phi * xi;
             let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
             if !outside(&end) {
@@ -649,6 +651,7 @@ impl ExtendedHarvester {
                     xi[I] = 0.0;
                 }
                 self.switches += 1;
+                switched = true;
             }
             if remaining <= 1e-15 * h {
                 break;
