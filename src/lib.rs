@@ -14,6 +14,7 @@ use fmu_framework::{
     DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, Model, ModelExchange, ModelInfo,
     OutputDerivatives, Row, Step, Variable,
 };
+use physics::extended::Extensions;
 use physics::{Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, evaluate};
 use serde::{Deserialize, Serialize};
 
@@ -30,9 +31,11 @@ pub enum Slot {
     Param(Param),
     Input(Input),
     Quantity(Quantity),
+    /// A parameter of the opt-in extensions (docs/model-notes.md, Sect. 9).
+    Extension,
 }
 
-use Slot::{Input as In, Param as P, Quantity as Q};
+use Slot::{Extension as X, Input as In, Param as P, Quantity as Q};
 
 const R_LOAD: Slot = In(Input::RLoad);
 const Y_BASE: Slot = In(Input::YBase);
@@ -54,6 +57,20 @@ macro_rules! param {
     };
 }
 
+/// A parameter of the extensions, checked as a whole when initialization ends.
+macro_rules! extension {
+    ($field:ident) => {
+        fmu_framework::field!(ext.$field)
+    };
+}
+
+/// An Integer parameter of the extensions.
+macro_rules! integer_extension {
+    ($field:ident) => {
+        fmu_framework::integer_field!(ext.$field)
+    };
+}
+
 /// An input field of the harvester.
 macro_rules! input {
     ($field:ident) => {
@@ -64,9 +81,10 @@ macro_rules! input {
 /// The variable table: names, value references (the row index), units,
 /// start values, checks and dependencies. Start values are Table 1 of the
 /// paper with the hard spring and its headline case.
-pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
+pub static VARIABLES: [Row<BallScrewEhsa>; 55] = {
     let p = Params::PAPER;
     let u = Inputs::PAPER;
+    let x = Extensions::OFF;
     [
         Variable::parameter("m", "kg", p.m, Positive, param!(m), P(Param::M), "Sprung mass"),
         Variable::parameter(
@@ -435,6 +453,132 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             Q(Quantity::FN),
             "Undamped natural frequency omega_n / (2 pi)",
         ),
+        Variable::integer_parameter(
+            "load_type",
+            x.load_type,
+            0,
+            2,
+            integer_extension!(load_type),
+            X,
+            "Electrical load: 0 the resistor R_load (the paper's), 1 a diode bridge into R_load, 2 a diode bridge into a battery (V_bat, R_bat)",
+        ),
+        Variable::integer_parameter(
+            "efficiency_model",
+            x.efficiency_model,
+            0,
+            1,
+            integer_extension!(efficiency_model),
+            X,
+            "0: the paper's efficiencies in the kinematics; 1: power flow with back-driving efficiencies (not implemented yet: refused when initialization ends)",
+        ),
+        Variable::parameter(
+            "eta_b_back",
+            "1",
+            x.eta_b_back,
+            Fraction,
+            extension!(eta_b_back),
+            X,
+            "Back-driving efficiency of the ball screw (efficiency_model 1), in (0, 1]",
+        ),
+        Variable::parameter(
+            "eta_g_back",
+            "1",
+            x.eta_g_back,
+            Fraction,
+            extension!(eta_g_back),
+            X,
+            "Back-driving efficiency of the gearhead (efficiency_model 1), in (0, 1]",
+        ),
+        Variable::parameter(
+            "F_c",
+            "N",
+            x.f_c,
+            NonNegative,
+            extension!(f_c),
+            X,
+            "Coulomb friction at the rod while it slides, F_c sign(v); 0 = none",
+        ),
+        Variable::parameter(
+            "F_s",
+            "N",
+            x.f_s,
+            NonNegative,
+            extension!(f_s),
+            X,
+            "Static friction at the rod: at rest it sticks while the force that would move it is at most F_s; must be >= F_c; 0 = no sticking",
+        ),
+        Variable::parameter(
+            "c_v",
+            "N.s/m",
+            x.c_v,
+            NonNegative,
+            extension!(c_v),
+            X,
+            "Viscous friction at the rod, c_v v",
+        ),
+        Variable::parameter(
+            "stroke_max",
+            "m",
+            x.stroke_max,
+            NonNegative,
+            extension!(stroke_max),
+            X,
+            "Free stroke either way from equilibrium before the end stops engage; 0 = no end stops (else k_stop > 0)",
+        ),
+        Variable::parameter(
+            "k_stop",
+            "N/m",
+            x.k_stop,
+            NonNegative,
+            extension!(k_stop),
+            X,
+            "End-stop stiffness beyond stroke_max",
+        ),
+        Variable::parameter(
+            "c_stop",
+            "N.s/m",
+            x.c_stop,
+            NonNegative,
+            extension!(c_stop),
+            X,
+            "End-stop damping; the stop force is clipped so that it never pulls the rod",
+        ),
+        Variable::parameter(
+            "L_coil",
+            "H",
+            x.l_coil,
+            NonNegative,
+            extension!(l_coil),
+            X,
+            "Coil inductance (the current becomes a state); 0 = none",
+        ),
+        Variable::parameter(
+            "V_d",
+            "V",
+            x.v_d,
+            NonNegative,
+            extension!(v_d),
+            X,
+            "Forward voltage per diode of the bridge (load_type 1 and 2); two conduct at a time",
+        ),
+        Variable::parameter(
+            "V_bat",
+            "V",
+            x.v_bat,
+            NonNegative,
+            extension!(v_bat),
+            X,
+            "Battery EMF (load_type 2): the bridge conducts while |V_emf| > V_bat + 2 V_d",
+        ),
+        Variable::parameter(
+            "R_bat",
+            "Ohm",
+            x.r_bat,
+            NonNegative,
+            extension!(r_bat),
+            X,
+            "Battery series resistance (load_type 2)",
+        ),
     ]
 };
 
@@ -442,6 +586,8 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct BallScrewEhsa {
     harvester: Harvester,
+    /// The opt-in extensions; all off is the paper's model.
+    ext: Extensions,
 }
 
 impl BallScrewEhsa {
@@ -532,6 +678,7 @@ impl Model for BallScrewEhsa {
     fn new() -> Self {
         Self {
             harvester: Harvester::new(Params::PAPER, Inputs::PAPER, 0.0),
+            ext: Extensions::OFF,
         }
     }
 
@@ -546,6 +693,19 @@ impl Model for BallScrewEhsa {
                 _ => var.value(self),
             };
         }
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        // The values one by one passed the table's rules; here what they
+        // must be together (F_s >= F_c, k_stop > 0 with end stops, ...).
+        self.ext.check()?;
+        if !self.ext.is_off() {
+            // Until the extended stepper is wired in: refused, not wrong.
+            return Err(
+                "the extensions (friction, end stops, diode bridge, inductance) are not wired into the FMU yet".into(),
+            );
+        }
+        Ok(())
     }
 
     fn start(&mut self, start_time: f64) {

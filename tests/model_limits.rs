@@ -25,7 +25,10 @@ fn vr(name: &str) -> u32 {
 
 /// Every Real variable's value reference.
 fn all() -> Vec<u32> {
-    (0..<Under as Target>::M::variables().len() as u32).collect()
+    let table = <Under as Target>::M::variables();
+    (0..table.len() as u32)
+        .filter(|&i| table[i as usize].ty() == fmu_framework::Type::Real)
+        .collect()
 }
 
 #[test]
@@ -167,15 +170,15 @@ fn the_rules_of_the_parameters_and_inputs() {
 }
 
 #[test]
-fn sixteen_fixed_parameters_and_twenty_one_unknowns() {
+fn thirty_fixed_parameters_and_twenty_one_unknowns() {
     // No tunable parameters: every parameter is fixed after
-    // fmi2ExitInitializationMode; outputs and calculated parameters are
-    // never set; four inputs.
+    // fmi2ExitInitializationMode (the paper's 16 and the extensions' 14);
+    // outputs and calculated parameters are never set; four inputs.
     let table = <Under as Target>::M::variables();
     let count =
         |f: &dyn Fn(Causality, Variability) -> bool| table.iter().filter(|v| f(v.causality, v.variability)).count();
-    assert_eq!(count(&|c, v| c == Causality::Parameter && v == Variability::Fixed), 16);
-    assert_eq!(count(&|c, _| c == Causality::Parameter), 16);
+    assert_eq!(count(&|c, v| c == Causality::Parameter && v == Variability::Fixed), 30);
+    assert_eq!(count(&|c, _| c == Causality::Parameter), 30);
     assert_eq!(
         count(&|c, _| matches!(c, Causality::Output | Causality::CalculatedParameter)),
         21

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{042c3be5-8330-1864-04fa-bfd865eaa7e3}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{d1833660-eb24-ee05-6194-011be0bae078}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -8,6 +8,9 @@
     </Unit>
     <Unit name="A">
       <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>
@@ -106,7 +109,21 @@
     <Float64 name="m_eq" valueReference="38" description="Equivalent mass, m plus the inertance of the rotating parts (Eq. 7)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="kg"/>
     <Float64 name="omega_n" valueReference="39" description="Undamped natural pulsation sqrt(k / m_eq)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="rad/s"/>
     <Float64 name="f_n" valueReference="40" description="Undamped natural frequency omega_n / (2 pi)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="time" valueReference="41" description="Simulation time" causality="independent" variability="continuous"/>
+    <Int32 name="load_type" valueReference="41" description="Electrical load: 0 the resistor R_load (the paper's), 1 a diode bridge into R_load, 2 a diode bridge into a battery (V_bat, R_bat)" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="2"/>
+    <Int32 name="efficiency_model" valueReference="42" description="0: the paper's efficiencies in the kinematics; 1: power flow with back-driving efficiencies (not implemented yet: refused when initialization ends)" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="1"/>
+    <Float64 name="eta_b_back" valueReference="43" description="Back-driving efficiency of the ball screw (efficiency_model 1), in (0, 1]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.9" min="0" max="1"/>
+    <Float64 name="eta_g_back" valueReference="44" description="Back-driving efficiency of the gearhead (efficiency_model 1), in (0, 1]" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.7" min="0" max="1"/>
+    <Float64 name="F_c" valueReference="45" description="Coulomb friction at the rod while it slides, F_c sign(v); 0 = none" causality="parameter" variability="fixed" initial="exact" unit="N" start="0" min="0"/>
+    <Float64 name="F_s" valueReference="46" description="Static friction at the rod: at rest it sticks while the force that would move it is at most F_s; must be &gt;= F_c; 0 = no sticking" causality="parameter" variability="fixed" initial="exact" unit="N" start="0" min="0"/>
+    <Float64 name="c_v" valueReference="47" description="Viscous friction at the rod, c_v v" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0" min="0"/>
+    <Float64 name="stroke_max" valueReference="48" description="Free stroke either way from equilibrium before the end stops engage; 0 = no end stops (else k_stop &gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0" min="0"/>
+    <Float64 name="k_stop" valueReference="49" description="End-stop stiffness beyond stroke_max" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0" min="0"/>
+    <Float64 name="c_stop" valueReference="50" description="End-stop damping; the stop force is clipped so that it never pulls the rod" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0" min="0"/>
+    <Float64 name="L_coil" valueReference="51" description="Coil inductance (the current becomes a state); 0 = none" causality="parameter" variability="fixed" initial="exact" unit="H" start="0" min="0"/>
+    <Float64 name="V_d" valueReference="52" description="Forward voltage per diode of the bridge (load_type 1 and 2); two conduct at a time" causality="parameter" variability="fixed" initial="exact" unit="V" start="0.7" min="0"/>
+    <Float64 name="V_bat" valueReference="53" description="Battery EMF (load_type 2): the bridge conducts while |V_emf| &gt; V_bat + 2 V_d" causality="parameter" variability="fixed" initial="exact" unit="V" start="12" min="0"/>
+    <Float64 name="R_bat" valueReference="54" description="Battery series resistance (load_type 2)" causality="parameter" variability="fixed" initial="exact" unit="Ohm" start="0.05" min="0"/>
+    <Float64 name="time" valueReference="55" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>

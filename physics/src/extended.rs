@@ -191,6 +191,25 @@ pub struct Energies {
     pub e_bat: f64,
 }
 
+/// The instantaneous quantities of [`ExtendedHarvester::snapshot`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Snapshot {
+    /// Stroke acceleration `z''`, m/s^2 (0 while stuck).
+    pub acceleration: f64,
+    /// Coil current, A.
+    pub current: f64,
+    /// EMF `k_e G z'`, V.
+    pub emf: f64,
+    /// Base velocity `y'` (internal sine and external), m/s.
+    pub base_velocity: f64,
+    /// Base acceleration `y''`, m/s^2.
+    pub base_acceleration: f64,
+    /// End-stop force on the rod as the regime applies it (0 free or clipped), N.
+    pub f_stop: f64,
+    /// [`Regime::code`].
+    pub mode: i32,
+}
+
 /// Constants of the model shared by all regimes.
 #[derive(Clone, Copy, Debug)]
 struct Coefficients {
@@ -536,6 +555,52 @@ impl ExtendedHarvester {
             Exit::Close => r.conduct = 0,
         }
         r
+    }
+
+    /// Every instantaneous quantity the FMU reports, in the current regime.
+    pub fn snapshot(&self) -> Snapshot {
+        let c = self.coefficients();
+        let xi = self.xi();
+        let r = self.regime;
+        let dot = |row: Row| (row * xi)[0];
+        let acceleration = dot(self.acceleration(&c, r));
+        let current = if r.conduct != 0 || c.l_coil > 0.0 {
+            dot(self.current(&c, r.conduct))
+        } else {
+            0.0
+        };
+        let base_acceleration = dot(Self::base_acceleration(&c));
+        let f_stop = if r.stop != 0 && !r.clipped {
+            dot(self.stop_force(r.stop))
+        } else {
+            0.0
+        };
+        Snapshot {
+            acceleration,
+            current,
+            emf: c.emf * self.v,
+            base_velocity: dot(Self::base_velocity(&c)),
+            base_acceleration,
+            f_stop,
+            mode: r.code(),
+        }
+    }
+
+    /// The longest step [`ExtendedHarvester::step`] completes: its pieces are
+    /// bounded, and a piece is at most a twentieth of a radian of the fastest
+    /// oscillation (the stroke on its stiffest stop, or the excitation).
+    pub fn max_step(&self) -> f64 {
+        let c = self.coefficients();
+        let stiffness = c.k + self.ext.k_stop;
+        let rate = (stiffness / c.m_eq).sqrt().max(c.w).max(1e-3);
+        // A tenth of the stepper's piece budget, for the switches.
+        1e5 * 0.05 / rate
+    }
+
+    /// Classifies the regime afresh from the state and inputs (before the
+    /// first step, once the inputs are known).
+    pub fn reclassify(&mut self) {
+        self.regime = self.classify(&self.xi());
     }
 
     /// `E_stored`: kinetic energy of the sprung mass and of the rotating
