@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{d1833660-eb24-ee05-6194-011be0bae078}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{dd048fb5-9d2e-0c72-bdd5-4faa9218d94d}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BallScrewEHSA" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -233,6 +233,27 @@
     <ScalarVariable name="R_bat" valueReference="54" description="Battery series resistance (load_type 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Ohm" start="0.05" min="0"/>
     </ScalarVariable>
+    <ScalarVariable name="E_in" valueReference="55" description="Work done by the base on the strut since initialization ended, the integral of -F_base y' (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_friction" valueReference="56" description="Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_stop" valueReference="57" description="Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_diode" valueReference="58" description="Energy lost in the diode bridge since the start, the integral of 2 V_d |I|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_bat" valueReference="59" description="Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_stored" valueReference="60" description="Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode" valueReference="61" description="Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -254,6 +275,13 @@
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies="35"/>
       <Unknown index="38" dependencies="17"/>
+      <Unknown index="56" dependencies="19 21 22 35 36"/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies="19 21 22"/>
+      <Unknown index="62" dependencies="17 20 21 22"/>
     </Outputs>
     <Derivatives>
       <Unknown index="22" dependencies="22"/>
@@ -283,6 +311,13 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

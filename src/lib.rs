@@ -15,7 +15,9 @@ use fmu_framework::{
     OutputDerivatives, Row, Step, Variable,
 };
 use physics::extended::Extensions;
-use physics::{Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, evaluate};
+use physics::{
+    Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, Scalar, evaluate,
+};
 use serde::{Deserialize, Serialize};
 
 fmu_framework::export_fmi2!(BallScrewEhsa);
@@ -33,6 +35,22 @@ pub enum Slot {
     Quantity(Quantity),
     /// A parameter of the opt-in extensions (docs/model-notes.md, Sect. 9).
     Extension,
+    /// An energy of the balance (docs/model-notes.md, Sect. 9).
+    Energy(Energy),
+    /// The regime the strut is in.
+    Mode,
+}
+
+/// The energies of the balance `E_in = E_load + E_int + E_friction + E_stop +
+/// E_diode + E_bat + E_stored - E_stored(0)`, beside `E_load` and `E_int`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Energy {
+    In,
+    Friction,
+    Stop,
+    Diode,
+    Bat,
+    Stored,
 }
 
 use Slot::{Extension as X, Input as In, Param as P, Quantity as Q};
@@ -81,7 +99,7 @@ macro_rules! input {
 /// The variable table: names, value references (the row index), units,
 /// start values, checks and dependencies. Start values are Table 1 of the
 /// paper with the hard spring and its headline case.
-pub static VARIABLES: [Row<BallScrewEhsa>; 55] = {
+pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
     let p = Params::PAPER;
     let u = Inputs::PAPER;
     let x = Extensions::OFF;
@@ -579,6 +597,67 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 55] = {
             X,
             "Battery series resistance (load_type 2)",
         ),
+        Variable::output(
+            "E_in",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::In),
+            Slot::Energy(Energy::In),
+            &["z", "v", "v_base", "E_load", "E_int"],
+            "Work done by the base on the strut since initialization ended, the integral of -F_base y' (0 before)",
+        ),
+        Variable::output(
+            "E_friction",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Friction),
+            Slot::Energy(Energy::Friction),
+            &[],
+            "Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) since the start",
+        ),
+        Variable::output(
+            "E_stop",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Stop),
+            Slot::Energy(Energy::Stop),
+            &[],
+            "Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)",
+        ),
+        Variable::output(
+            "E_diode",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Diode),
+            Slot::Energy(Energy::Diode),
+            &[],
+            "Energy lost in the diode bridge since the start, the integral of 2 V_d |I|",
+        ),
+        Variable::output(
+            "E_bat",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Bat),
+            Slot::Energy(Energy::Bat),
+            &[],
+            "Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2",
+        ),
+        Variable::output(
+            "E_stored",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Stored),
+            Slot::Energy(Energy::Stored),
+            &["z", "v", "v_base"],
+            "Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2",
+        ),
+        Variable::integer_output(
+            "mode",
+            |e| e.mode(),
+            Slot::Mode,
+            &["z", "v", "R_load", "a_base"],
+            "Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up)",
+        ),
     ]
 };
 
@@ -588,11 +667,61 @@ pub struct BallScrewEhsa {
     harvester: Harvester,
     /// The opt-in extensions; all off is the paper's model.
     ext: Extensions,
+    /// `E_stored` when initialization ended (`E_in` is 0 until then).
+    stored_at_start: Option<f64>,
+}
+
+/// `E_stored` of the paper's model: kinetic energy of the sprung mass and of
+/// the rotating parts (the inertance `m_eq - m` at the stroke velocity),
+/// spring energy.
+fn stored_energy<T: Scalar>(p: &Params<T>, q: &[T; Quantity::COUNT]) -> T {
+    let (z, v, v_body) = (
+        q[Quantity::Z as usize],
+        q[Quantity::V as usize],
+        q[Quantity::VBody as usize],
+    );
+    T::constant(0.5) * (p.m * v_body * v_body + p.k * z * z + p.added_mass() * v * v)
+}
+
+/// `E_in` of the paper's model, exact to rounding with no integral of its
+/// own: `m x_body'' y' = d/dt (E_stored) + c_eq z'^2` follows from Eq. 6, and
+/// `c_eq z'^2 = (k_t / k_e) (P_load + P_int)` whatever `R_load` does, so
+/// `E_in = (k_t / k_e) (E_load + E_int) + E_stored - E_stored(0)`. This holds
+/// where `v_base` is the integral of `a_base` (a consistent base motion); a
+/// `v_base` set out of line with `a_base` moves `E_stored` by the kinetic
+/// energy it implies, with no work done.
+fn input_energy<T: Scalar>(p: &Params<T>, q: &[T; Quantity::COUNT], stored_at_start: Option<f64>) -> T {
+    let Some(start) = stored_at_start else {
+        return T::constant(0.0);
+    };
+    let dissipated = if p.k_e.value() == 0.0 {
+        // No EMF: no current and no damping.
+        T::constant(0.0)
+    } else {
+        p.k_t / p.k_e * (q[Quantity::ELoad as usize] + q[Quantity::EInt as usize])
+    };
+    dissipated + stored_energy(p, q) - T::constant(start)
 }
 
 impl BallScrewEhsa {
     pub fn harvester(&self) -> &Harvester {
         &self.harvester
+    }
+
+    /// The value of an energy output now.
+    fn energy(&self, which: Energy) -> f64 {
+        let p = self.harvester.params();
+        match which {
+            Energy::In => input_energy(p, &self.harvester.quantities(), self.stored_at_start),
+            Energy::Stored => stored_energy(p, &self.harvester.quantities()),
+            // Nothing of the paper's model loses energy there.
+            Energy::Friction | Energy::Stop | Energy::Diode | Energy::Bat => 0.0,
+        }
+    }
+
+    /// The `mode` output: 0 for the paper's model, which has one regime.
+    fn mode(&self) -> i32 {
+        0
     }
 
     fn check_input_derivative(&self, var: &Row<Self>, order: usize, value: f64) -> Result<(), String> {
@@ -613,6 +742,17 @@ impl BallScrewEhsa {
     fn output_derivative(&self, var: &Row<Self>, _order: usize) -> f64 {
         match var.tag {
             Q(q) => self.harvester.quantity_rates()[q as usize],
+            Slot::Energy(which @ (Energy::In | Energy::Stored)) => {
+                let q = self.harvester.quantities();
+                let base_velocity = q[Quantity::VBody as usize] - q[Quantity::V as usize];
+                // The base's power -F_base y', less the damping's for the store.
+                let input_power = -q[Quantity::FBase as usize] * base_velocity;
+                let v = q[Quantity::V as usize];
+                match which {
+                    Energy::In => input_power,
+                    _ => input_power - q[Quantity::CEq as usize] * v * v,
+                }
+            }
             _ => 0.0,
         }
     }
@@ -646,6 +786,8 @@ impl BallScrewEhsa {
         for (vr, value) in unknowns.iter().zip(out) {
             *value = match table[*vr as usize].tag {
                 Q(id) => q[id as usize].du,
+                Slot::Energy(Energy::In) => input_energy(&params, &q, self.stored_at_start).du,
+                Slot::Energy(Energy::Stored) => stored_energy(&params, &q).du,
                 _ => 0.0,
             };
         }
@@ -679,6 +821,7 @@ impl Model for BallScrewEhsa {
         Self {
             harvester: Harvester::new(Params::PAPER, Inputs::PAPER, 0.0),
             ext: Extensions::OFF,
+            stored_at_start: None,
         }
     }
 
@@ -705,11 +848,13 @@ impl Model for BallScrewEhsa {
                 "the extensions (friction, end stops, diode bridge, inductance) are not wired into the FMU yet".into(),
             );
         }
+        self.stored_at_start = Some(stored_energy(self.harvester.params(), &self.harvester.quantities()));
         Ok(())
     }
 
     fn start(&mut self, start_time: f64) {
         self.harvester.restart(start_time);
+        self.stored_at_start = None;
     }
 
     fn time(&self) -> f64 {
@@ -749,6 +894,9 @@ impl Model for BallScrewEhsa {
             return Err("the state holds a non-finite number".into());
         }
         // A step adds the integral of a square and moves time forward.
+        if !self.stored_at_start.is_none_or(f64::is_finite) {
+            return Err("the state holds a non-finite number".into());
+        }
         if h.e_load < 0.0 || h.e_int < 0.0 || h.time < h.start_time {
             return Err("the state has negative energy or a time before its start".into());
         }

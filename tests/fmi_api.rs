@@ -455,7 +455,8 @@ fn model_structure_dependencies_match_the_jacobian() {
         .filter(|&i| table[i as usize].causality == ballscrew_ehsa::fmi::Causality::Input)
         .collect();
     for (i, var) in table.iter().enumerate() {
-        if var.causality != ballscrew_ehsa::fmi::Causality::Output {
+        // Partial derivatives are of Reals (mode is an Integer).
+        if var.causality != ballscrew_ehsa::fmi::Causality::Output || var.ty() != ballscrew_ehsa::fmi::Type::Real {
             continue;
         }
         for &input in &inputs {

@@ -170,7 +170,7 @@ fn the_rules_of_the_parameters_and_inputs() {
 }
 
 #[test]
-fn thirty_fixed_parameters_and_twenty_one_unknowns() {
+fn thirty_fixed_parameters_and_twenty_eight_unknowns() {
     // No tunable parameters: every parameter is fixed after
     // fmi2ExitInitializationMode (the paper's 16 and the extensions' 14);
     // outputs and calculated parameters are never set; four inputs.
@@ -181,7 +181,7 @@ fn thirty_fixed_parameters_and_twenty_one_unknowns() {
     assert_eq!(count(&|c, _| c == Causality::Parameter), 30);
     assert_eq!(
         count(&|c, _| matches!(c, Causality::Output | Causality::CalculatedParameter)),
-        21
+        28
     );
     assert_eq!(count(&|c, _| c == Causality::Input), 4);
 }

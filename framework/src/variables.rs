@@ -361,6 +361,31 @@ impl<M, T> Variable<M, T> {
         )
     }
 
+    /// A discrete Integer output (a mode or a count); `depends_on` as for
+    /// [`Variable::output`].
+    pub const fn integer_output(
+        name: &'static str,
+        get: fn(&M) -> i32,
+        tag: T,
+        depends_on: &'static [&'static str],
+        description: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            unit: "",
+            start: None,
+            validity: Validity::Finite,
+            access: Access::Integer { get, set: None },
+            tag,
+            depends_on,
+            state: None,
+            derivative_of: None,
+        }
+    }
+
     /// A fixed Integer parameter in `[min, max]`.
     pub const fn integer_parameter(
         name: &'static str,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{d1833660-eb24-ee05-6194-011be0bae078}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{dd048fb5-9d2e-0c72-bdd5-4faa9218d94d}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -123,7 +123,14 @@
     <Float64 name="V_d" valueReference="52" description="Forward voltage per diode of the bridge (load_type 1 and 2); two conduct at a time" causality="parameter" variability="fixed" initial="exact" unit="V" start="0.7" min="0"/>
     <Float64 name="V_bat" valueReference="53" description="Battery EMF (load_type 2): the bridge conducts while |V_emf| &gt; V_bat + 2 V_d" causality="parameter" variability="fixed" initial="exact" unit="V" start="12" min="0"/>
     <Float64 name="R_bat" valueReference="54" description="Battery series resistance (load_type 2)" causality="parameter" variability="fixed" initial="exact" unit="Ohm" start="0.05" min="0"/>
-    <Float64 name="time" valueReference="55" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="E_in" valueReference="55" description="Work done by the base on the strut since initialization ended, the integral of -F_base y' (0 before)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="E_friction" valueReference="56" description="Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) since the start" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="E_stop" valueReference="57" description="Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="E_diode" valueReference="58" description="Energy lost in the diode bridge since the start, the integral of 2 V_d |I|" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="E_bat" valueReference="59" description="Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="E_stored" valueReference="60" description="Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Int32 name="mode" valueReference="61" description="Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="time" valueReference="62" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>
@@ -144,6 +151,13 @@
     <Output valueReference="35" dependencies=""/>
     <Output valueReference="36" dependencies="34"/>
     <Output valueReference="37" dependencies="16"/>
+    <Output valueReference="55" dependencies="18 20 21 34 35"/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies=""/>
+    <Output valueReference="58" dependencies=""/>
+    <Output valueReference="59" dependencies=""/>
+    <Output valueReference="60" dependencies="18 20 21"/>
+    <Output valueReference="61" dependencies="16 19 20 21"/>
     <ContinuousStateDerivative valueReference="21" dependencies="21"/>
     <ContinuousStateDerivative valueReference="22" dependencies="16 19 20 21"/>
     <ContinuousStateDerivative valueReference="32" dependencies="16 21"/>
@@ -169,5 +183,12 @@
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
   </ModelStructure>
 </fmiModelDescription>
