@@ -14,7 +14,7 @@ use fmu_framework::{
     DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, Model, ModelExchange, ModelInfo,
     OutputDerivatives, Row, Step, Variable,
 };
-use physics::extended::Extensions;
+use physics::extended::{ExtendedHarvester, Extensions};
 use physics::{
     Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, Scalar, evaluate,
 };
@@ -284,7 +284,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "z",
             Continuous,
             "m",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::Z),
+            |e: &BallScrewEhsa| e.quantity(Quantity::Z),
             Q(Quantity::Z),
             &[],
             "Stroke: body displacement relative to the base",
@@ -294,7 +294,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "v",
             Continuous,
             "m/s",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::V),
+            |e: &BallScrewEhsa| e.quantity(Quantity::V),
             Q(Quantity::V),
             &["v"],
             "Stroke velocity",
@@ -305,7 +305,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "a",
             Continuous,
             "m/s2",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::A),
+            |e: &BallScrewEhsa| e.quantity(Quantity::A),
             Q(Quantity::A),
             &["z", "v", "R_load", "a_base"],
             "Stroke acceleration",
@@ -315,7 +315,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "x_body",
             Continuous,
             "m",
-            |e| e.harvester.quantity(Quantity::XBody),
+            |e| e.quantity(Quantity::XBody),
             Q(Quantity::XBody),
             &["z", "y_base"],
             "Absolute body displacement, base plus stroke",
@@ -324,7 +324,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "v_body",
             Continuous,
             "m/s",
-            |e| e.harvester.quantity(Quantity::VBody),
+            |e| e.quantity(Quantity::VBody),
             Q(Quantity::VBody),
             &["v", "v_base"],
             "Absolute body velocity",
@@ -333,7 +333,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "a_body",
             Continuous,
             "m/s2",
-            |e| e.harvester.quantity(Quantity::ABody),
+            |e| e.quantity(Quantity::ABody),
             Q(Quantity::ABody),
             &["z", "v", "R_load", "a_base"],
             "Absolute body acceleration",
@@ -342,7 +342,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "theta_dot",
             Continuous,
             "rad/s",
-            |e| e.harvester.quantity(Quantity::ThetaDot),
+            |e| e.quantity(Quantity::ThetaDot),
             Q(Quantity::ThetaDot),
             &["v"],
             "Generator shaft speed, v / (d eta_b) (Eq. 4)",
@@ -351,7 +351,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "V_emf",
             Continuous,
             "V",
-            |e| e.harvester.quantity(Quantity::VEmf),
+            |e| e.quantity(Quantity::VEmf),
             Q(Quantity::VEmf),
             &["v"],
             "Back-EMF, k_e k_g eta_g theta_dot (Eq. 2)",
@@ -360,7 +360,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "I",
             Continuous,
             "A",
-            |e| e.harvester.quantity(Quantity::Current),
+            |e| e.quantity(Quantity::Current),
             Q(Quantity::Current),
             &["v", "R_load"],
             "Current, V_emf / (R_int + R_load) (Eq. 1)",
@@ -369,7 +369,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "V_load",
             Continuous,
             "V",
-            |e| e.harvester.quantity(Quantity::VLoad),
+            |e| e.quantity(Quantity::VLoad),
             Q(Quantity::VLoad),
             &["v", "R_load"],
             "Voltage across the load, I R_load",
@@ -378,7 +378,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "F_b",
             Continuous,
             "N",
-            |e| e.harvester.quantity(Quantity::FB),
+            |e| e.quantity(Quantity::FB),
             Q(Quantity::FB),
             &["z", "v", "R_load", "a_base"],
             "Ball-screw force, c_eq v + (m_eq - m) a (Eq. 5)",
@@ -387,7 +387,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "F_base",
             Continuous,
             "N",
-            |e| e.harvester.quantity(Quantity::FBase),
+            |e| e.quantity(Quantity::FBase),
             Q(Quantity::FBase),
             &["z", "v", "R_load", "a_base"],
             "Force of the strut (spring and ball screw) on the base, k z + F_b, positive in tension (pulls the base towards the body); equals -m a_body",
@@ -396,7 +396,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "P_load",
             Continuous,
             "W",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::PLoad),
+            |e: &BallScrewEhsa| e.quantity(Quantity::PLoad),
             Q(Quantity::PLoad),
             &["v", "R_load"],
             "Power into the load, I^2 R_load (Eq. 9 corrected)",
@@ -406,7 +406,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "P_int",
             Continuous,
             "W",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::PInt),
+            |e: &BallScrewEhsa| e.quantity(Quantity::PInt),
             Q(Quantity::PInt),
             &["v", "R_load"],
             "Power lost in the internal resistance, I^2 R_int",
@@ -416,7 +416,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "E_load",
             Continuous,
             "J",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::ELoad),
+            |e: &BallScrewEhsa| e.quantity(Quantity::ELoad),
             Q(Quantity::ELoad),
             &[],
             "Energy delivered to the load since the start, integrated exactly",
@@ -426,7 +426,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "E_int",
             Continuous,
             "J",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::EInt),
+            |e: &BallScrewEhsa| e.quantity(Quantity::EInt),
             Q(Quantity::EInt),
             &[],
             "Energy lost in the internal resistance since the start",
@@ -436,7 +436,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "P_avg",
             Continuous,
             "W",
-            |e| e.harvester.quantity(Quantity::PAvg),
+            |e| e.quantity(Quantity::PAvg),
             Q(Quantity::PAvg),
             &["E_load"],
             "Mean load power since the start, E_load / elapsed time (0 at the start)",
@@ -445,7 +445,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "c_eq",
             Discrete,
             "N.s/m",
-            |e| e.harvester.quantity(Quantity::CEq),
+            |e| e.quantity(Quantity::CEq),
             Q(Quantity::CEq),
             &["R_load"],
             "Equivalent damping (Eq. 8)",
@@ -453,21 +453,21 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
         Variable::calculated(
             "m_eq",
             "kg",
-            |e| e.harvester.quantity(Quantity::MEq),
+            |e| e.quantity(Quantity::MEq),
             Q(Quantity::MEq),
             "Equivalent mass, m plus the inertance of the rotating parts (Eq. 7)",
         ),
         Variable::calculated(
             "omega_n",
             "rad/s",
-            |e| e.harvester.quantity(Quantity::OmegaN),
+            |e| e.quantity(Quantity::OmegaN),
             Q(Quantity::OmegaN),
             "Undamped natural pulsation sqrt(k / m_eq)",
         ),
         Variable::calculated(
             "f_n",
             "Hz",
-            |e| e.harvester.quantity(Quantity::FN),
+            |e| e.quantity(Quantity::FN),
             Q(Quantity::FN),
             "Undamped natural frequency omega_n / (2 pi)",
         ),
@@ -669,6 +669,13 @@ pub struct BallScrewEhsa {
     ext: Extensions,
     /// `E_stored` when initialization ended (`E_in` is 0 until then).
     stored_at_start: Option<f64>,
+    /// With any extension on, from the end of initialization: the state,
+    /// integrated by the extended stepper (the harvester then keeps the
+    /// inputs and the time, and mirrors z, v, E_load and E_int).
+    extended: Option<ExtendedHarvester>,
+    /// The extended regime is classified afresh at the first step, once
+    /// the importer has set the inputs.
+    fresh: bool,
 }
 
 /// `E_stored` of the paper's model: kinetic energy of the sprung mass and of
@@ -708,8 +715,53 @@ impl BallScrewEhsa {
         &self.harvester
     }
 
+    /// Every reported quantity now: the paper's map, or with the
+    /// extensions the extended state's (docs/model-notes.md, Sect. 9).
+    fn quantities(&self) -> [f64; Quantity::COUNT] {
+        let mut q = self.harvester.quantities();
+        let Some(x) = &self.extended else {
+            return q;
+        };
+        // z, v, E_load and E_int are mirrored into the harvester, and the
+        // parameter-only quantities are the paper's (c_eq that of its
+        // linear model); the rest is the extended regime's.
+        let p = self.harvester.params();
+        let s = x.snapshot();
+        let current = s.current;
+        let a_body = s.acceleration + s.base_acceleration;
+        let f_base = -p.m * a_body;
+        // The battery's circuit has no R_load in it.
+        let r_load = if self.ext.load_type == 2 { 0.0 } else { x.r_load };
+        q[Quantity::A as usize] = s.acceleration;
+        q[Quantity::VBody as usize] = x.v + s.base_velocity;
+        q[Quantity::ABody as usize] = a_body;
+        q[Quantity::VEmf as usize] = s.emf;
+        q[Quantity::Current as usize] = current;
+        q[Quantity::VLoad as usize] = current * r_load;
+        q[Quantity::FB as usize] = f_base - p.k * x.z - s.f_stop;
+        q[Quantity::FBase as usize] = f_base;
+        q[Quantity::PLoad as usize] = current * current * r_load;
+        q[Quantity::PInt as usize] = current * current * p.r_int;
+        q
+    }
+
+    fn quantity(&self, which: Quantity) -> f64 {
+        self.quantities()[which as usize]
+    }
+
     /// The value of an energy output now.
     fn energy(&self, which: Energy) -> f64 {
+        if let Some(x) = &self.extended {
+            let e = &x.energies;
+            return match which {
+                Energy::In => e.e_in,
+                Energy::Friction => e.e_friction,
+                Energy::Stop => e.e_stop,
+                Energy::Diode => e.e_diode,
+                Energy::Bat => e.e_bat,
+                Energy::Stored => x.stored_energy(),
+            };
+        }
         let p = self.harvester.params();
         match which {
             Energy::In => input_energy(p, &self.harvester.quantities(), self.stored_at_start),
@@ -721,7 +773,39 @@ impl BallScrewEhsa {
 
     /// The `mode` output: 0 for the paper's model, which has one regime.
     fn mode(&self) -> i32 {
-        0
+        self.extended.as_ref().map_or(0, |x| x.regime.code())
+    }
+
+    /// A step of the extended stepper, from the inputs as the importer left
+    /// them; refused (nothing changed) beyond the stepper's longest step.
+    #[cold]
+    fn step_extended(&mut self, time: f64, step: f64) -> Step {
+        let h = &mut self.harvester;
+        let Some(x) = self.extended.as_mut() else {
+            return Step::Error("no extended state".into());
+        };
+        let longest = x.max_step();
+        if step > longest {
+            return Step::Discard(format!(
+                "with the extensions on a step is at most {longest:.6e} s (the extended stepper's piece budget); \
+                 a step of {step} s was not taken: take shorter steps"
+            ));
+        }
+        x.r_load = h.inputs.r_load;
+        x.v_base = h.inputs.v_base;
+        let [a1, a2] = h.input_rates.a_base;
+        x.a_base = [h.inputs.a_base, a1, a2];
+        x.time = time;
+        if self.fresh {
+            x.reclassify();
+            self.fresh = false;
+        }
+        x.step(step);
+        h.advance_inputs(step);
+        h.time += step;
+        (h.z, h.v) = (x.z, x.v);
+        (h.e_load, h.e_int) = (x.energies.e_load, x.energies.e_int);
+        Step::Ok
     }
 
     fn check_input_derivative(&self, var: &Row<Self>, order: usize, value: f64) -> Result<(), String> {
@@ -822,6 +906,8 @@ impl Model for BallScrewEhsa {
             harvester: Harvester::new(Params::PAPER, Inputs::PAPER, 0.0),
             ext: Extensions::OFF,
             stored_at_start: None,
+            extended: None,
+            fresh: false,
         }
     }
 
@@ -832,7 +918,7 @@ impl Model for BallScrewEhsa {
         for (&vr, value) in vrs.iter().zip(out) {
             let var = &table[vr as usize];
             *value = match var.tag {
-                Q(id) => quantities.get_or_insert_with(|| self.harvester.quantities())[id as usize],
+                Q(id) => quantities.get_or_insert_with(|| self.quantities())[id as usize],
                 _ => var.value(self),
             };
         }
@@ -842,11 +928,16 @@ impl Model for BallScrewEhsa {
         // The values one by one passed the table's rules; here what they
         // must be together (F_s >= F_c, k_stop > 0 with end stops, ...).
         self.ext.check()?;
+        self.extended = None;
         if !self.ext.is_off() {
-            // Until the extended stepper is wired in: refused, not wrong.
-            return Err(
-                "the extensions (friction, end stops, diode bridge, inductance) are not wired into the FMU yet".into(),
-            );
+            let h = &self.harvester;
+            let mut x = ExtendedHarvester::new(*h.params(), self.ext, h.inputs.r_load, h.time);
+            x.v_base = h.inputs.v_base;
+            let [a1, a2] = h.input_rates.a_base;
+            x.a_base = [h.inputs.a_base, a1, a2];
+            x.reclassify();
+            self.extended = Some(x);
+            self.fresh = true;
         }
         self.stored_at_start = Some(stored_energy(self.harvester.params(), &self.harvester.quantities()));
         Ok(())
@@ -855,6 +946,7 @@ impl Model for BallScrewEhsa {
     fn start(&mut self, start_time: f64) {
         self.harvester.restart(start_time);
         self.stored_at_start = None;
+        self.extended = None;
     }
 
     fn time(&self) -> f64 {
@@ -863,8 +955,27 @@ impl Model for BallScrewEhsa {
 
     fn do_step(&mut self, time: f64, step: f64) -> Step {
         self.harvester.time = time;
+        if self.extended.is_some() {
+            return self.step_extended(time, step);
+        }
         self.harvester.step(step);
         Step::Ok
+    }
+
+    fn check_model_exchange(&self) -> Result<(), String> {
+        match self.extended {
+            // The regimes' switches would be event indicators, which the
+            // framework does not have yet: refused rather than integrated
+            // across them wrongly.
+            Some(_) => Err("Model Exchange with the extensions on (F_c, F_s, c_v, stroke_max, L_coil, load_type) is not supported yet: their regime switches need event indicators; use Co-Simulation, which integrates them exactly".into()),
+            None => Ok(()),
+        }
+    }
+
+    fn derivatives_refused(&self) -> Option<&'static str> {
+        self.extended.as_ref().map(|_| {
+            "output and directional derivatives are those of the paper's linear model and are not given with the extensions on (not implemented yet)"
+        })
     }
 
     fn check_state(&self) -> Result<(), String> {
@@ -873,6 +984,13 @@ impl Model for BallScrewEhsa {
         // state it moves is this. x * 0 is 0 for a finite x and NaN
         // otherwise: one branch for all, since this runs after every step.
         let moved = [h.time, h.z, h.v, h.e_load, h.e_int];
+        if let Some(x) = &self.extended {
+            let e = &x.energies;
+            let extended = [x.current, x.v_base, e.e_in, e.e_friction, e.e_stop, e.e_diode, e.e_bat];
+            if !extended.iter().all(|y| y.is_finite()) {
+                return Err("the extended state holds a non-finite number".into());
+            }
+        }
         if moved.iter().fold(0.0, |sum, x| sum + x * 0.0) != 0.0 {
             return Err("the state holds a non-finite number".into());
         }
@@ -892,6 +1010,12 @@ impl Model for BallScrewEhsa {
         });
         if !(rates_finite && phase_finite) {
             return Err("the state holds a non-finite number".into());
+        }
+        // An extended state belongs to these parameters and this time.
+        if let Some(x) = &self.extended
+            && (x.ext != self.ext || x.params != *h.params() || x.time.to_bits() != h.time.to_bits())
+        {
+            return Err("the extended state does not belong to the parameters and time it was saved with".into());
         }
         // A step adds the integral of a square and moves time forward.
         if !self.stored_at_start.is_none_or(f64::is_finite) {
@@ -955,6 +1079,19 @@ out: <code>z</code> is measured from static equilibrium.</p>
 <code>E_load</code> and <code>E_int</code> from their derivatives <code>v</code>, <code>a</code>,
 <code>P_load</code> and <code>P_int</code>; the sine is evaluated at the time of
 <code>fmi2SetTime</code>, and <code>fmi2GetDirectionalDerivative</code> gives the exact Jacobian.</p>
+<h3>Extensions (opt-in, all off by default)</h3>
+<p>Friction at the rod (<code>F_c</code> Coulomb, <code>F_s</code> static with sticking as a
+regime, <code>c_v</code> viscous), end stops (<code>stroke_max</code>, <code>k_stop</code>,
+<code>c_stop</code>; the stop force never pulls), a diode bridge into <code>R_load</code> or a
+battery (<code>load_type</code>, <code>V_d</code>, <code>V_bat</code>, <code>R_bat</code>) and a
+coil inductance <code>L_coil</code>. With any of them on, each regime is still a matrix
+exponential and the switches between regimes are located on the exact solution (to about
+1e-13 s). <code>E_in = &int; -F_base y' dt</code> is balanced by <code>E_load + E_int +
+E_friction + E_stop + E_diode + E_bat + E_stored - E_stored(0)</code> (with
+<code>k_t = k_e</code>); <code>mode</code> says which regime holds (0 without extensions).
+With extensions on: Co-Simulation only (Model Exchange is refused when initialization ends),
+no output or directional derivatives, and <code>efficiency_model = 1</code> is not implemented
+yet.</p>
 <h3>Using it</h3>
 <p>With the start values this is the paper's headline case (hard spring, 24 kg, 10 mm at 6.81 Hz,
 490 &Omega;). Set <code>A = 0</code> and drive <code>y_base</code>, <code>v_base</code>,

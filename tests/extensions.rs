@@ -7,6 +7,7 @@ mod common;
 
 use ballscrew_ehsa::fmi2::*;
 use common::*;
+use fmu_conformance::importer::DISCARD;
 
 fn set_integer(fmu: &Fmu, name: &str, value: i32) -> fmu_framework::ffi::fmi2Status {
     unsafe { fmi2SetInteger(fmu.c, &vr(name), 1, &value) }
@@ -149,4 +150,193 @@ fn input_energy_without_extensions_is_the_base_work() {
     let stored0 = 0.5 * p.m * v_body0 * v_body0 + 0.5 * p.added_mass() * 0.3 * 0.3;
     let dissipated = 2.0 * (fmu.get("E_load") + fmu.get("E_int"));
     assert!((dissipated + stored - stored0 - e_in).abs() < 1e-9 * e_in);
+}
+
+/// Ready to step with the extensions `reals` and `integers` on.
+fn extended(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> Fmu {
+    let fmu = Fmu::instantiate("extended");
+    assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
+    for &(name, value) in reals {
+        assert_eq!(fmu.set(name, value), OK, "{name}");
+    }
+    for &(name, value) in integers {
+        assert_eq!(set_integer(&fmu, name, value), OK, "{name}");
+    }
+    assert_eq!(
+        unsafe { fmi2ExitInitializationMode(fmu.c) },
+        OK,
+        "{:?}",
+        fmu.log.messages()
+    );
+    fmu
+}
+
+type Case = (
+    &'static str,
+    &'static [(&'static str, f64)],
+    &'static [(&'static str, i32)],
+);
+
+/// The cases of physics/tests/data/extended_reference.txt
+/// (python/ehsa_fmu/extended_reference.py).
+const REFERENCE_CASES: [Case; 4] = [
+    ("sticky", &[("F_c", 300.0), ("F_s", 400.0)], &[]),
+    (
+        "stops",
+        &[("stroke_max", 0.05), ("k_stop", 1e6), ("c_stop", 500.0)],
+        &[],
+    ),
+    ("battery", &[], &[("load_type", 2)]),
+    ("coil_battery", &[("L_coil", 0.1)], &[("load_type", 2)]),
+];
+
+#[test]
+fn the_fmu_agrees_with_the_scipy_reference() {
+    // solve_ivp (DOP853, rtol 1e-12) with event functions, restarted at each
+    // switch: a few 1e-10 of each scale over 2 s (see the physics crate's
+    // own comparison), so 1e-7 of the scale (z: 0.05 m, v: 2 m/s, energies:
+    // E_in) is margin, not slack.
+    let table = include_str!("../physics/tests/data/extended_reference.txt");
+    let columns = [
+        "z",
+        "v",
+        "E_in",
+        "E_load",
+        "E_int",
+        "E_friction",
+        "E_stop",
+        "E_diode",
+        "E_bat",
+    ];
+    let mut compared = 0;
+    for (name, reals, integers) in REFERENCE_CASES {
+        let fmu = extended(reals, integers);
+        assert_ne!(get_integer(&fmu, "mode"), 0, "{name}");
+        let h = 1e-3;
+        let mut steps = 0;
+        for line in table.lines().filter(|l| l.split(' ').next() == Some(name)) {
+            let x: Vec<f64> = line.split(' ').skip(1).map(|w| w.parse().expect("a number")).collect();
+            let target = (x[0] / h).round() as usize;
+            fmu.run(target - steps, h);
+            steps = target;
+            for (k, column) in columns.iter().enumerate() {
+                let scale = [0.05, 2.0][..].get(k).copied().unwrap_or(x[3]);
+                let ours = fmu.get(column);
+                assert!(
+                    (ours - x[k + 1]).abs() < 1e-7 * scale,
+                    "{name} at {} s, {column}: {ours} vs {}",
+                    x[0],
+                    x[k + 1]
+                );
+            }
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 16);
+}
+
+#[test]
+fn the_extended_outputs_balance_and_agree_with_each_other() {
+    // Every extension at once (as the physics crate's balance test), 2 s at 1 ms.
+    let reals = [
+        ("F_c", 300.0),
+        ("F_s", 400.0),
+        ("c_v", 50.0),
+        ("stroke_max", 0.0015),
+        ("k_stop", 1e6),
+        ("c_stop", 500.0),
+        ("L_coil", 0.01),
+    ];
+    let fmu = extended(&reals, &[("load_type", 2)]);
+    let stored0 = fmu.get("E_stored");
+    let p = ballscrew_ehsa::physics::Params::PAPER;
+    let mut modes = std::collections::BTreeSet::new();
+    for _ in 0..2000 {
+        fmu.run(1, 1e-3);
+        modes.insert(get_integer(&fmu, "mode"));
+        // Newton on the body, and the strut's force split into its parts.
+        let (a_body, f_base) = (fmu.get("a_body"), fmu.get("F_base"));
+        assert!((p.m * a_body + f_base).abs() <= 1e-12 * f_base.abs().max(1.0));
+        // The battery's circuit: no power into R_load.
+        assert_eq!(fmu.get("P_load"), 0.0);
+        let i = fmu.get("I");
+        assert!((fmu.get("P_int") - i * i * p.r_int).abs() <= 1e-12 * fmu.get("P_int").max(1e-300));
+    }
+    // Stuck, sliding both ways, conducting and blocking all occur.
+    assert!(modes.len() >= 4, "{modes:?}");
+    let sum = ["E_load", "E_int", "E_friction", "E_stop", "E_diode", "E_bat"]
+        .iter()
+        .map(|n| fmu.get(n))
+        .sum::<f64>()
+        + fmu.get("E_stored")
+        - stored0;
+    let e_in = fmu.get("E_in");
+    assert!(e_in > 1.0, "{e_in}");
+    // The physics crate's bound for the balance over 20 s.
+    assert!((sum - e_in).abs() < 1e-9 * e_in, "{sum} vs {e_in}");
+    assert!(fmu.get("E_friction") > 0.0 && fmu.get("E_bat") > 0.0 && fmu.get("E_diode") > 0.0);
+}
+
+#[test]
+fn without_extensions_the_outputs_are_the_linear_models() {
+    // Same parameters, same inputs: the extended path is not taken, so the
+    // linear FMU's values are bit for bit those with the extension starts.
+    let plain = Fmu::ready(&[]);
+    let off = extended(&[("V_bat", 24.0), ("k_stop", 5e5), ("c_stop", 10.0)], &[]);
+    plain.run(500, 1e-3);
+    off.run(500, 1e-3);
+    for name in ["z", "v", "a", "F_b", "F_base", "P_load", "E_load", "E_in", "E_stored"] {
+        assert_eq!(plain.get(name).to_bits(), off.get(name).to_bits(), "{name}");
+    }
+    assert_eq!(get_integer(&off, "mode"), 0);
+}
+
+#[test]
+fn model_exchange_with_extensions_is_refused_clearly() {
+    let fmu = Fmu::instantiate_as("me", 0);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
+    assert_eq!(fmu.set("F_c", 10.0), OK);
+    assert_eq!(fmu.set("F_s", 10.0), OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, ERROR);
+    let message = fmu.log.last();
+    assert!(
+        message.contains("Model Exchange") && message.contains("not supported") && message.contains("Co-Simulation"),
+        "{message}"
+    );
+    // Without extensions, Model Exchange initializes as before.
+    let fmu = Fmu::instantiate_as("me", 0);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+}
+
+#[test]
+fn extended_steps_beyond_the_piece_budget_are_discarded_unchanged() {
+    let fmu = extended(&[("c_v", 10.0)], &[]);
+    fmu.run(10, 1e-3);
+    let before = fmu.get_all();
+    assert_eq!(fmu.step(0.01, 1e6), DISCARD, "{:?}", fmu.log.messages());
+    assert!(fmu.log.last().contains("at most"), "{}", fmu.log.last());
+    let after = fmu.get_all();
+    assert_eq!(
+        before.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        after.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn derivatives_are_refused_with_extensions_on() {
+    let fmu = extended(&[("c_v", 10.0)], &[]);
+    let (a, a_base) = (vr("a"), vr("a_base"));
+    let mut d = 0.0;
+    let status = unsafe { fmi2GetDirectionalDerivative(fmu.c, &a, 1, &a_base, 1, &1.0, &mut d) };
+    assert_eq!(status, ERROR);
+    assert!(
+        fmu.log.last().contains("not given with the extensions on"),
+        "{}",
+        fmu.log.last()
+    );
+    let fmu = extended(&[("c_v", 10.0)], &[]);
+    let status = unsafe { fmi2GetRealOutputDerivatives(fmu.c, &a, 1, &1, &mut d) };
+    assert_eq!(status, ERROR);
 }

@@ -608,6 +608,9 @@ impl<M: Model> Instance<M> {
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
         self.model.exit_initialization()?;
+        if self.interface == Interface::ModelExchange {
+            self.model.check_model_exchange()?;
+        }
         if let Some((name, x)) = self.first_non_finite() {
             return Err(not_finite(name, x));
         }
@@ -913,6 +916,9 @@ impl<M: Model> Instance<M> {
                 return Err(format!("seed {s} for {} is not finite", var.name));
             }
         }
+        if let Some(why) = self.model.derivatives_refused() {
+            return Err(why.into());
+        }
         derivative(&self.model, unknowns, knowns, seed, out);
         match unknowns.iter().zip(out.iter()).find(|(_, x)| !x.is_finite()) {
             Some((&vr, &x)) => Err(not_finite(&format!("d {}", M::variables()[vr as usize].name), x)),
@@ -956,6 +962,9 @@ impl<M: Model> Instance<M> {
             return Err("this FMU provides no output derivatives (maxOutputDerivativeOrder = 0)".into());
         };
         let max = derivatives.max_order;
+        if let Some(why) = self.model.derivatives_refused() {
+            return Err(why.into());
+        }
         for ((&vr, &order), value) in vrs.iter().zip(orders).zip(values.iter_mut()) {
             let var = Self::typed(vr, Type::Real)?;
             if var.causality != Causality::Output {

@@ -136,6 +136,20 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         Ok(())
     }
 
+    /// Why this instance, as its parameters stand, cannot run as Model
+    /// Exchange (checked at `fmi2ExitInitializationMode` after
+    /// [`Model::exit_initialization`], for Model Exchange instances only).
+    fn check_model_exchange(&self) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Why output and directional derivatives cannot be given as the model
+    /// stands, if so: the calls are refused with this message rather than
+    /// answered wrongly.
+    fn derivatives_refused(&self) -> Option<&'static str> {
+        None
+    }
+
     /// (Re)starts the run at `start_time` (`fmi2EnterInitializationMode`).
     fn start(&mut self, start_time: f64);
 

@@ -372,6 +372,15 @@ impl Harvester {
         self.v = v;
         self.e_load += g_load * v_squared;
         self.e_int += g_int * v_squared;
+        self.advance_inputs(h);
+        self.time += h;
+    }
+
+    /// Moves the inputs along their polynomials by `h` and clears their
+    /// derivatives, as a step does (for a stepper that integrates the state
+    /// itself: the extended one).
+    #[inline]
+    pub fn advance_inputs(&mut self, h: f64) {
         let rates = &self.input_rates;
         let moving = [rates.y_base, rates.v_base, rates.a_base];
         if moving.as_flattened().iter().any(|&r| r != 0.0) {
@@ -381,7 +390,6 @@ impl Harvester {
             advance(&mut self.inputs.a_base, self.input_rates.a_base);
             self.input_rates = NO_RATES;
         }
-        self.time += h;
     }
 
     /// Steps from `self.time` to `t_end` with steps of at most `max_step`.
