@@ -1,8 +1,7 @@
 """The scipy reference of the extended physics (python/ehsa_fmu/extended_reference.py)
 against the table the Rust tests compare the exact stepper with
 (physics/tests/data/extended_reference.txt): a regenerated table that drifted would leave
-the Rust tests checking against stale numbers. The extensions are not parameters of the
-FMU yet, so these tests do not go through fmpy."""
+the Rust tests checking against stale numbers; and the FMU through fmpy against the table."""
 
 import numpy as np
 from ehsa_fmu import extended_reference as xref
@@ -53,3 +52,21 @@ def test_sticking_happens_in_the_friction_case():
     model = xref.Model(xref.CASES["sticky"])
     model.run([2.0])
     assert model.sticks > 0
+
+
+def test_the_fmu_through_fmpy_agrees_with_the_table(make_slave):
+    # BallScrewEHSA.fmu with each case's extensions, 1-ms steps: the scipy reference's own
+    # error is a few 1e-10 of each scale over 2 s, so 1e-7 of the scale is margin.
+    table = rows(TABLE.read_text())
+    for name, ext in xref.CASES.items():
+        changed = {k: v for k, v in ext.items() if v != xref.OFF[k]}
+        fmu = make_slave().init(**changed)
+        done = 0
+        for t in xref.TIMES:
+            steps = round(t / 1e-3)
+            fmu.run(steps - done, 1e-3, record=[])
+            done = steps
+            ours = np.array(fmu.get(*xref.COLUMNS))
+            row = table[(name, t)]
+            scales = np.array([0.05, 2.0] + [row[2]] * 7)
+            assert np.all(np.abs(ours - row) < 1e-7 * scales), (name, t, ours - row)
