@@ -779,6 +779,7 @@ impl BallScrewEhsa {
     /// A step of the extended stepper, from the inputs as the importer left
     /// them; refused (nothing changed) beyond the stepper's longest step.
     #[cold]
+    #[inline(never)]
     fn step_extended(&mut self, time: f64, step: f64) -> Step {
         let h = &mut self.harvester;
         let Some(x) = self.extended.as_mut() else {
@@ -805,6 +806,13 @@ impl BallScrewEhsa {
         h.time += step;
         (h.z, h.v) = (x.z, x.v);
         (h.e_load, h.e_int) = (x.energies.e_load, x.energies.e_int);
+        // The extended state beyond the mirrored z, v, E_load, E_int (which
+        // check_state checks); here, off the linear path.
+        let e = &x.energies;
+        let extended = [x.current, x.v_base, e.e_in, e.e_friction, e.e_stop, e.e_diode, e.e_bat];
+        if !extended.iter().all(|y| y.is_finite()) {
+            return Step::Error("the extended state holds a non-finite number".into());
+        }
         Step::Ok
     }
 
@@ -984,13 +992,6 @@ impl Model for BallScrewEhsa {
         // state it moves is this. x * 0 is 0 for a finite x and NaN
         // otherwise: one branch for all, since this runs after every step.
         let moved = [h.time, h.z, h.v, h.e_load, h.e_int];
-        if let Some(x) = &self.extended {
-            let e = &x.energies;
-            let extended = [x.current, x.v_base, e.e_in, e.e_friction, e.e_stop, e.e_diode, e.e_bat];
-            if !extended.iter().all(|y| y.is_finite()) {
-                return Err("the extended state holds a non-finite number".into());
-            }
-        }
         if moved.iter().fold(0.0, |sum, x| sum + x * 0.0) != 0.0 {
             return Err("the state holds a non-finite number".into());
         }
