@@ -715,23 +715,51 @@ impl BallScrewEhsa {
         &self.harvester
     }
 
+    /// The extended state at the start, from the parameters and inputs as
+    /// they stand.
+    fn initial_extended(&self) -> ExtendedHarvester {
+        let h = &self.harvester;
+        let mut x = ExtendedHarvester::new(*h.params(), self.ext, h.inputs.r_load, h.time);
+        x.v_base = h.inputs.v_base;
+        let [a1, a2] = h.input_rates.a_base;
+        x.a_base = [h.inputs.a_base, a1, a2];
+        x.reclassify();
+        x
+    }
+
+    /// `f` of the extended state now: the stepper's once initialization has
+    /// ended; before, with any extension on and the values consistent, the
+    /// start that initialization would make (so that Initialization Mode
+    /// shows the extended outputs, not the linear model's); else `None`.
+    fn with_extended<R>(&self, f: impl FnOnce(&ExtendedHarvester) -> R) -> Option<R> {
+        if let Some(x) = &self.extended {
+            return Some(f(x));
+        }
+        if self.ext.is_off() || self.ext.check().is_err() {
+            return None;
+        }
+        Some(f(&self.initial_extended()))
+    }
+
     /// Every reported quantity now: the paper's map, or with the
     /// extensions the extended state's (docs/model-notes.md, Sect. 9).
     fn quantities(&self) -> [f64; Quantity::COUNT] {
-        let mut q = self.harvester.quantities();
-        let Some(x) = &self.extended else {
-            return q;
-        };
+        let q = self.harvester.quantities();
+        self.with_extended(|x| Self::extended_quantities(q, x)).unwrap_or(q)
+    }
+
+    /// The extended regime's quantities over the paper's map `q`.
+    fn extended_quantities(mut q: [f64; Quantity::COUNT], x: &ExtendedHarvester) -> [f64; Quantity::COUNT] {
         // z, v, E_load and E_int are mirrored into the harvester, and the
         // parameter-only quantities are the paper's (c_eq that of its
         // linear model); the rest is the extended regime's.
-        let p = self.harvester.params();
+        let p = &x.params;
         let s = x.snapshot();
         let current = s.current;
         let a_body = s.acceleration + s.base_acceleration;
         let f_base = -p.m * a_body;
         // The battery's circuit has no R_load in it.
-        let r_load = if self.ext.load_type == 2 { 0.0 } else { x.r_load };
+        let r_load = if x.ext.load_type == 2 { 0.0 } else { x.r_load };
         q[Quantity::A as usize] = s.acceleration;
         q[Quantity::VBody as usize] = x.v + s.base_velocity;
         q[Quantity::ABody as usize] = a_body;
@@ -751,16 +779,19 @@ impl BallScrewEhsa {
 
     /// The value of an energy output now.
     fn energy(&self, which: Energy) -> f64 {
-        if let Some(x) = &self.extended {
+        let extended = self.with_extended(|x| {
             let e = &x.energies;
-            return match which {
+            match which {
                 Energy::In => e.e_in,
                 Energy::Friction => e.e_friction,
                 Energy::Stop => e.e_stop,
                 Energy::Diode => e.e_diode,
                 Energy::Bat => e.e_bat,
                 Energy::Stored => x.stored_energy(),
-            };
+            }
+        });
+        if let Some(value) = extended {
+            return value;
         }
         let p = self.harvester.params();
         match which {
@@ -773,7 +804,7 @@ impl BallScrewEhsa {
 
     /// The `mode` output: 0 for the paper's model, which has one regime.
     fn mode(&self) -> i32 {
-        self.extended.as_ref().map_or(0, |x| x.regime.code())
+        self.with_extended(|x| x.regime.code()).unwrap_or(0)
     }
 
     /// A step of the extended stepper, from the inputs as the importer left
@@ -938,13 +969,7 @@ impl Model for BallScrewEhsa {
         self.ext.check()?;
         self.extended = None;
         if !self.ext.is_off() {
-            let h = &self.harvester;
-            let mut x = ExtendedHarvester::new(*h.params(), self.ext, h.inputs.r_load, h.time);
-            x.v_base = h.inputs.v_base;
-            let [a1, a2] = h.input_rates.a_base;
-            x.a_base = [h.inputs.a_base, a1, a2];
-            x.reclassify();
-            self.extended = Some(x);
+            self.extended = Some(self.initial_extended());
             self.fresh = true;
         }
         self.stored_at_start = Some(stored_energy(self.harvester.params(), &self.harvester.quantities()));
@@ -981,7 +1006,8 @@ impl Model for BallScrewEhsa {
     }
 
     fn derivatives_refused(&self) -> Option<&'static str> {
-        self.extended.as_ref().map(|_| {
+        (self.extended.is_some() || !self.ext.is_off()).then_some(())
+            .map(|_| {
             "output and directional derivatives are those of the paper's linear model and are not given with the extensions on (not implemented yet)"
         })
     }

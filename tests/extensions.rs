@@ -340,3 +340,28 @@ fn derivatives_are_refused_with_extensions_on() {
     let status = unsafe { fmi2GetRealOutputDerivatives(fmu.c, &a, 1, &1, &mut d) };
     assert_eq!(status, ERROR);
 }
+
+#[test]
+fn initialization_mode_shows_the_extended_outputs() {
+    // From 10 mm of stroke the spring's 733 N beat 400 N of static friction:
+    // the rod slides with 300 N of Coulomb friction against it, whatever mode
+    // the FMU is in; the linear model would say -k z0 / m_eq.
+    let fmu = Fmu::instantiate("init");
+    assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
+    for (name, value) in [("z0", 0.01), ("F_c", 300.0), ("F_s", 400.0)] {
+        assert_eq!(fmu.set(name, value), OK);
+    }
+    let p = ballscrew_ehsa::physics::Params::PAPER;
+    let sliding = (-p.k * 0.01 + 300.0) / p.equivalent_mass();
+    let names = ["a", "F_b", "F_base", "E_stored", "E_in", "I"];
+    let before: Vec<f64> = names.iter().map(|n| fmu.get(n)).collect();
+    assert!(
+        (before[0] - sliding).abs() < 1e-12 * sliding.abs(),
+        "{} vs {sliding}",
+        before[0]
+    );
+    assert_eq!(get_integer(&fmu, "mode"), 321);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+    let after: Vec<f64> = names.iter().map(|n| fmu.get(n)).collect();
+    assert_eq!(before, after);
+}
