@@ -672,7 +672,7 @@ pub struct BallScrewEhsa {
     /// With any extension on, from the end of initialization: the state,
     /// integrated by the extended stepper (the harvester then keeps the
     /// inputs and the time, and mirrors z, v, E_load and E_int).
-    extended: Option<ExtendedHarvester>,
+    extended: Option<Box<ExtendedHarvester>>,
     /// The extended regime is classified afresh at the first step, once
     /// the importer has set the inputs.
     fresh: bool,
@@ -969,7 +969,7 @@ impl Model for BallScrewEhsa {
         self.ext.check()?;
         self.extended = None;
         if !self.ext.is_off() {
-            self.extended = Some(self.initial_extended());
+            self.extended = Some(Box::new(self.initial_extended()));
             self.fresh = true;
         }
         self.stored_at_start = Some(stored_energy(self.harvester.params(), &self.harvester.quantities()));
