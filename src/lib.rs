@@ -14,7 +14,10 @@ use fmu_framework::{
     DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, Model, ModelExchange, ModelInfo,
     OutputDerivatives, Row, Step, Variable,
 };
-use physics::{Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, evaluate};
+use physics::extended::{ExtendedHarvester, Extensions};
+use physics::{
+    Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, Scalar, evaluate,
+};
 use serde::{Deserialize, Serialize};
 
 fmu_framework::export_fmi2!(BallScrewEhsa);
@@ -30,9 +33,27 @@ pub enum Slot {
     Param(Param),
     Input(Input),
     Quantity(Quantity),
+    /// A parameter of the opt-in extensions (docs/model-notes.md, Sect. 9).
+    Extension,
+    /// An energy of the balance (docs/model-notes.md, Sect. 9).
+    Energy(Energy),
+    /// The regime the strut is in.
+    Mode,
 }
 
-use Slot::{Input as In, Param as P, Quantity as Q};
+/// The energies of the balance `E_in = E_load + E_int + E_friction + E_stop +
+/// E_diode + E_bat + E_stored - E_stored(0)`, beside `E_load` and `E_int`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Energy {
+    In,
+    Friction,
+    Stop,
+    Diode,
+    Bat,
+    Stored,
+}
+
+use Slot::{Extension as X, Input as In, Param as P, Quantity as Q};
 
 const R_LOAD: Slot = In(Input::RLoad);
 const Y_BASE: Slot = In(Input::YBase);
@@ -54,6 +75,20 @@ macro_rules! param {
     };
 }
 
+/// A parameter of the extensions, checked as a whole when initialization ends.
+macro_rules! extension {
+    ($field:ident) => {
+        fmu_framework::field!(ext.$field)
+    };
+}
+
+/// An Integer parameter of the extensions.
+macro_rules! integer_extension {
+    ($field:ident) => {
+        fmu_framework::integer_field!(ext.$field)
+    };
+}
+
 /// An input field of the harvester.
 macro_rules! input {
     ($field:ident) => {
@@ -64,9 +99,10 @@ macro_rules! input {
 /// The variable table: names, value references (the row index), units,
 /// start values, checks and dependencies. Start values are Table 1 of the
 /// paper with the hard spring and its headline case.
-pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
+pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
     let p = Params::PAPER;
     let u = Inputs::PAPER;
+    let x = Extensions::OFF;
     [
         Variable::parameter("m", "kg", p.m, Positive, param!(m), P(Param::M), "Sprung mass"),
         Variable::parameter(
@@ -248,7 +284,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "z",
             Continuous,
             "m",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::Z),
+            |e: &BallScrewEhsa| e.quantity(Quantity::Z),
             Q(Quantity::Z),
             &[],
             "Stroke: body displacement relative to the base",
@@ -258,7 +294,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "v",
             Continuous,
             "m/s",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::V),
+            |e: &BallScrewEhsa| e.quantity(Quantity::V),
             Q(Quantity::V),
             &["v"],
             "Stroke velocity",
@@ -269,7 +305,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "a",
             Continuous,
             "m/s2",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::A),
+            |e: &BallScrewEhsa| e.quantity(Quantity::A),
             Q(Quantity::A),
             &["z", "v", "R_load", "a_base"],
             "Stroke acceleration",
@@ -279,7 +315,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "x_body",
             Continuous,
             "m",
-            |e| e.harvester.quantity(Quantity::XBody),
+            |e| e.quantity(Quantity::XBody),
             Q(Quantity::XBody),
             &["z", "y_base"],
             "Absolute body displacement, base plus stroke",
@@ -288,7 +324,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "v_body",
             Continuous,
             "m/s",
-            |e| e.harvester.quantity(Quantity::VBody),
+            |e| e.quantity(Quantity::VBody),
             Q(Quantity::VBody),
             &["v", "v_base"],
             "Absolute body velocity",
@@ -297,7 +333,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "a_body",
             Continuous,
             "m/s2",
-            |e| e.harvester.quantity(Quantity::ABody),
+            |e| e.quantity(Quantity::ABody),
             Q(Quantity::ABody),
             &["z", "v", "R_load", "a_base"],
             "Absolute body acceleration",
@@ -306,7 +342,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "theta_dot",
             Continuous,
             "rad/s",
-            |e| e.harvester.quantity(Quantity::ThetaDot),
+            |e| e.quantity(Quantity::ThetaDot),
             Q(Quantity::ThetaDot),
             &["v"],
             "Generator shaft speed, v / (d eta_b) (Eq. 4)",
@@ -315,7 +351,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "V_emf",
             Continuous,
             "V",
-            |e| e.harvester.quantity(Quantity::VEmf),
+            |e| e.quantity(Quantity::VEmf),
             Q(Quantity::VEmf),
             &["v"],
             "Back-EMF, k_e k_g eta_g theta_dot (Eq. 2)",
@@ -324,7 +360,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "I",
             Continuous,
             "A",
-            |e| e.harvester.quantity(Quantity::Current),
+            |e| e.quantity(Quantity::Current),
             Q(Quantity::Current),
             &["v", "R_load"],
             "Current, V_emf / (R_int + R_load) (Eq. 1)",
@@ -333,7 +369,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "V_load",
             Continuous,
             "V",
-            |e| e.harvester.quantity(Quantity::VLoad),
+            |e| e.quantity(Quantity::VLoad),
             Q(Quantity::VLoad),
             &["v", "R_load"],
             "Voltage across the load, I R_load",
@@ -342,7 +378,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "F_b",
             Continuous,
             "N",
-            |e| e.harvester.quantity(Quantity::FB),
+            |e| e.quantity(Quantity::FB),
             Q(Quantity::FB),
             &["z", "v", "R_load", "a_base"],
             "Ball-screw force, c_eq v + (m_eq - m) a (Eq. 5)",
@@ -351,7 +387,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "F_base",
             Continuous,
             "N",
-            |e| e.harvester.quantity(Quantity::FBase),
+            |e| e.quantity(Quantity::FBase),
             Q(Quantity::FBase),
             &["z", "v", "R_load", "a_base"],
             "Force of the strut (spring and ball screw) on the base, k z + F_b, positive in tension (pulls the base towards the body); equals -m a_body",
@@ -360,7 +396,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "P_load",
             Continuous,
             "W",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::PLoad),
+            |e: &BallScrewEhsa| e.quantity(Quantity::PLoad),
             Q(Quantity::PLoad),
             &["v", "R_load"],
             "Power into the load, I^2 R_load (Eq. 9 corrected)",
@@ -370,7 +406,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "P_int",
             Continuous,
             "W",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::PInt),
+            |e: &BallScrewEhsa| e.quantity(Quantity::PInt),
             Q(Quantity::PInt),
             &["v", "R_load"],
             "Power lost in the internal resistance, I^2 R_int",
@@ -380,7 +416,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "E_load",
             Continuous,
             "J",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::ELoad),
+            |e: &BallScrewEhsa| e.quantity(Quantity::ELoad),
             Q(Quantity::ELoad),
             &[],
             "Energy delivered to the load since the start, integrated exactly",
@@ -390,7 +426,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "E_int",
             Continuous,
             "J",
-            |e: &BallScrewEhsa| e.harvester.quantity(Quantity::EInt),
+            |e: &BallScrewEhsa| e.quantity(Quantity::EInt),
             Q(Quantity::EInt),
             &[],
             "Energy lost in the internal resistance since the start",
@@ -400,7 +436,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "P_avg",
             Continuous,
             "W",
-            |e| e.harvester.quantity(Quantity::PAvg),
+            |e| e.quantity(Quantity::PAvg),
             Q(Quantity::PAvg),
             &["E_load"],
             "Mean load power since the start, E_load / elapsed time (0 at the start)",
@@ -409,7 +445,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
             "c_eq",
             Discrete,
             "N.s/m",
-            |e| e.harvester.quantity(Quantity::CEq),
+            |e| e.quantity(Quantity::CEq),
             Q(Quantity::CEq),
             &["R_load"],
             "Equivalent damping (Eq. 8)",
@@ -417,23 +453,210 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
         Variable::calculated(
             "m_eq",
             "kg",
-            |e| e.harvester.quantity(Quantity::MEq),
+            |e| e.quantity(Quantity::MEq),
             Q(Quantity::MEq),
             "Equivalent mass, m plus the inertance of the rotating parts (Eq. 7)",
         ),
         Variable::calculated(
             "omega_n",
             "rad/s",
-            |e| e.harvester.quantity(Quantity::OmegaN),
+            |e| e.quantity(Quantity::OmegaN),
             Q(Quantity::OmegaN),
             "Undamped natural pulsation sqrt(k / m_eq)",
         ),
         Variable::calculated(
             "f_n",
             "Hz",
-            |e| e.harvester.quantity(Quantity::FN),
+            |e| e.quantity(Quantity::FN),
             Q(Quantity::FN),
             "Undamped natural frequency omega_n / (2 pi)",
+        ),
+        Variable::integer_parameter(
+            "load_type",
+            x.load_type,
+            0,
+            2,
+            integer_extension!(load_type),
+            X,
+            "Electrical load: 0 the resistor R_load (the paper's), 1 a diode bridge into R_load, 2 a diode bridge into a battery (V_bat, R_bat)",
+        ),
+        Variable::integer_parameter(
+            "efficiency_model",
+            x.efficiency_model,
+            0,
+            1,
+            integer_extension!(efficiency_model),
+            X,
+            "0: the paper's efficiencies in the kinematics; 1: power flow with back-driving efficiencies (not implemented yet: refused when initialization ends)",
+        ),
+        Variable::parameter(
+            "eta_b_back",
+            "1",
+            x.eta_b_back,
+            Fraction,
+            extension!(eta_b_back),
+            X,
+            "Back-driving efficiency of the ball screw (efficiency_model 1), in (0, 1]",
+        ),
+        Variable::parameter(
+            "eta_g_back",
+            "1",
+            x.eta_g_back,
+            Fraction,
+            extension!(eta_g_back),
+            X,
+            "Back-driving efficiency of the gearhead (efficiency_model 1), in (0, 1]",
+        ),
+        Variable::parameter(
+            "F_c",
+            "N",
+            x.f_c,
+            NonNegative,
+            extension!(f_c),
+            X,
+            "Coulomb friction at the rod while it slides, F_c sign(v); 0 = none",
+        ),
+        Variable::parameter(
+            "F_s",
+            "N",
+            x.f_s,
+            NonNegative,
+            extension!(f_s),
+            X,
+            "Static friction at the rod: at rest it sticks while the force that would move it is at most F_s; must be >= F_c; 0 = no sticking",
+        ),
+        Variable::parameter(
+            "c_v",
+            "N.s/m",
+            x.c_v,
+            NonNegative,
+            extension!(c_v),
+            X,
+            "Viscous friction at the rod, c_v v",
+        ),
+        Variable::parameter(
+            "stroke_max",
+            "m",
+            x.stroke_max,
+            NonNegative,
+            extension!(stroke_max),
+            X,
+            "Free stroke either way from equilibrium before the end stops engage; 0 = no end stops (else k_stop > 0)",
+        ),
+        Variable::parameter(
+            "k_stop",
+            "N/m",
+            x.k_stop,
+            NonNegative,
+            extension!(k_stop),
+            X,
+            "End-stop stiffness beyond stroke_max",
+        ),
+        Variable::parameter(
+            "c_stop",
+            "N.s/m",
+            x.c_stop,
+            NonNegative,
+            extension!(c_stop),
+            X,
+            "End-stop damping; the stop force is clipped so that it never pulls the rod",
+        ),
+        Variable::parameter(
+            "L_coil",
+            "H",
+            x.l_coil,
+            NonNegative,
+            extension!(l_coil),
+            X,
+            "Coil inductance (the current becomes a state); 0 = none",
+        ),
+        Variable::parameter(
+            "V_d",
+            "V",
+            x.v_d,
+            NonNegative,
+            extension!(v_d),
+            X,
+            "Forward voltage per diode of the bridge (load_type 1 and 2); two conduct at a time",
+        ),
+        Variable::parameter(
+            "V_bat",
+            "V",
+            x.v_bat,
+            NonNegative,
+            extension!(v_bat),
+            X,
+            "Battery EMF (load_type 2): the bridge conducts while |V_emf| > V_bat + 2 V_d",
+        ),
+        Variable::parameter(
+            "R_bat",
+            "Ohm",
+            x.r_bat,
+            NonNegative,
+            extension!(r_bat),
+            X,
+            "Battery series resistance (load_type 2)",
+        ),
+        Variable::output(
+            "E_in",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::In),
+            Slot::Energy(Energy::In),
+            &["z", "v", "v_base", "E_load", "E_int"],
+            "Work done by the base on the strut since initialization ended, the integral of -F_base y' (0 before)",
+        ),
+        Variable::output(
+            "E_friction",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Friction),
+            Slot::Energy(Energy::Friction),
+            &[],
+            "Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) since the start",
+        ),
+        Variable::output(
+            "E_stop",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Stop),
+            Slot::Energy(Energy::Stop),
+            &[],
+            "Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)",
+        ),
+        Variable::output(
+            "E_diode",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Diode),
+            Slot::Energy(Energy::Diode),
+            &[],
+            "Energy lost in the diode bridge since the start, the integral of 2 V_d |I|",
+        ),
+        Variable::output(
+            "E_bat",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Bat),
+            Slot::Energy(Energy::Bat),
+            &[],
+            "Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2",
+        ),
+        Variable::output(
+            "E_stored",
+            Continuous,
+            "J",
+            |e| e.energy(Energy::Stored),
+            Slot::Energy(Energy::Stored),
+            &["z", "v", "v_base"],
+            "Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2",
+        ),
+        Variable::integer_output(
+            "mode",
+            |e| e.mode(),
+            Slot::Mode,
+            &["z", "v", "R_load", "a_base"],
+            "Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up)",
         ),
     ]
 };
@@ -442,11 +665,186 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 41] = {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct BallScrewEhsa {
     harvester: Harvester,
+    /// The opt-in extensions; all off is the paper's model.
+    ext: Extensions,
+    /// `E_stored` when initialization ended (`E_in` is 0 until then).
+    stored_at_start: Option<f64>,
+    /// With any extension on, from the end of initialization: the state,
+    /// integrated by the extended stepper (the harvester then keeps the
+    /// inputs and the time, and mirrors z, v, E_load and E_int).
+    extended: Option<Box<ExtendedHarvester>>,
+    /// The extended regime is classified afresh at the first step, once
+    /// the importer has set the inputs.
+    fresh: bool,
+}
+
+/// `E_stored` of the paper's model: kinetic energy of the sprung mass and of
+/// the rotating parts (the inertance `m_eq - m` at the stroke velocity),
+/// spring energy.
+fn stored_energy<T: Scalar>(p: &Params<T>, q: &[T; Quantity::COUNT]) -> T {
+    let (z, v, v_body) = (
+        q[Quantity::Z as usize],
+        q[Quantity::V as usize],
+        q[Quantity::VBody as usize],
+    );
+    T::constant(0.5) * (p.m * v_body * v_body + p.k * z * z + p.added_mass() * v * v)
+}
+
+/// `E_in` of the paper's model, exact to rounding with no integral of its
+/// own: `m x_body'' y' = d/dt (E_stored) + c_eq z'^2` follows from Eq. 6, and
+/// `c_eq z'^2 = (k_t / k_e) (P_load + P_int)` whatever `R_load` does, so
+/// `E_in = (k_t / k_e) (E_load + E_int) + E_stored - E_stored(0)`. This holds
+/// where `v_base` is the integral of `a_base` (a consistent base motion); a
+/// `v_base` set out of line with `a_base` moves `E_stored` by the kinetic
+/// energy it implies, with no work done.
+fn input_energy<T: Scalar>(p: &Params<T>, q: &[T; Quantity::COUNT], stored_at_start: Option<f64>) -> T {
+    let Some(start) = stored_at_start else {
+        return T::constant(0.0);
+    };
+    let dissipated = if p.k_e.value() == 0.0 {
+        // No EMF: no current and no damping.
+        T::constant(0.0)
+    } else {
+        p.k_t / p.k_e * (q[Quantity::ELoad as usize] + q[Quantity::EInt as usize])
+    };
+    dissipated + stored_energy(p, q) - T::constant(start)
 }
 
 impl BallScrewEhsa {
     pub fn harvester(&self) -> &Harvester {
         &self.harvester
+    }
+
+    /// The extended state at the start, from the parameters and inputs as
+    /// they stand.
+    fn initial_extended(&self) -> ExtendedHarvester {
+        let h = &self.harvester;
+        let mut x = ExtendedHarvester::new(*h.params(), self.ext, h.inputs.r_load, h.time);
+        x.v_base = h.inputs.v_base;
+        let [a1, a2] = h.input_rates.a_base;
+        x.a_base = [h.inputs.a_base, a1, a2];
+        x.reclassify();
+        x
+    }
+
+    /// `f` of the extended state now: the stepper's once initialization has
+    /// ended; before, with any extension on and the values consistent, the
+    /// start that initialization would make (so that Initialization Mode
+    /// shows the extended outputs, not the linear model's); else `None`.
+    fn with_extended<R>(&self, f: impl FnOnce(&ExtendedHarvester) -> R) -> Option<R> {
+        if let Some(x) = &self.extended {
+            return Some(f(x));
+        }
+        if self.ext.is_off() || self.ext.check().is_err() {
+            return None;
+        }
+        Some(f(&self.initial_extended()))
+    }
+
+    /// Every reported quantity now: the paper's map, or with the
+    /// extensions the extended state's (docs/model-notes.md, Sect. 9).
+    fn quantities(&self) -> [f64; Quantity::COUNT] {
+        let q = self.harvester.quantities();
+        self.with_extended(|x| Self::extended_quantities(q, x)).unwrap_or(q)
+    }
+
+    /// The extended regime's quantities over the paper's map `q`.
+    fn extended_quantities(mut q: [f64; Quantity::COUNT], x: &ExtendedHarvester) -> [f64; Quantity::COUNT] {
+        // z, v, E_load and E_int are mirrored into the harvester, and the
+        // parameter-only quantities are the paper's (c_eq that of its
+        // linear model); the rest is the extended regime's.
+        let p = &x.params;
+        let s = x.snapshot();
+        let current = s.current;
+        let a_body = s.acceleration + s.base_acceleration;
+        let f_base = -p.m * a_body;
+        // The battery's circuit has no R_load in it.
+        let r_load = if x.ext.load_type == 2 { 0.0 } else { x.r_load };
+        q[Quantity::A as usize] = s.acceleration;
+        q[Quantity::VBody as usize] = x.v + s.base_velocity;
+        q[Quantity::ABody as usize] = a_body;
+        q[Quantity::VEmf as usize] = s.emf;
+        q[Quantity::Current as usize] = current;
+        q[Quantity::VLoad as usize] = current * r_load;
+        q[Quantity::FB as usize] = f_base - p.k * x.z - s.f_stop;
+        q[Quantity::FBase as usize] = f_base;
+        q[Quantity::PLoad as usize] = current * current * r_load;
+        q[Quantity::PInt as usize] = current * current * p.r_int;
+        q
+    }
+
+    fn quantity(&self, which: Quantity) -> f64 {
+        self.quantities()[which as usize]
+    }
+
+    /// The value of an energy output now.
+    fn energy(&self, which: Energy) -> f64 {
+        let extended = self.with_extended(|x| {
+            let e = &x.energies;
+            match which {
+                Energy::In => e.e_in,
+                Energy::Friction => e.e_friction,
+                Energy::Stop => e.e_stop,
+                Energy::Diode => e.e_diode,
+                Energy::Bat => e.e_bat,
+                Energy::Stored => x.stored_energy(),
+            }
+        });
+        if let Some(value) = extended {
+            return value;
+        }
+        let p = self.harvester.params();
+        match which {
+            Energy::In => input_energy(p, &self.harvester.quantities(), self.stored_at_start),
+            Energy::Stored => stored_energy(p, &self.harvester.quantities()),
+            // Nothing of the paper's model loses energy there.
+            Energy::Friction | Energy::Stop | Energy::Diode | Energy::Bat => 0.0,
+        }
+    }
+
+    /// The `mode` output: 0 for the paper's model, which has one regime.
+    fn mode(&self) -> i32 {
+        self.with_extended(|x| x.regime.code()).unwrap_or(0)
+    }
+
+    /// A step of the extended stepper, from the inputs as the importer left
+    /// them; refused (nothing changed) beyond the stepper's longest step.
+    #[cold]
+    #[inline(never)]
+    fn step_extended(&mut self, time: f64, step: f64) -> Step {
+        let h = &mut self.harvester;
+        let Some(x) = self.extended.as_mut() else {
+            return Step::Error("no extended state".into());
+        };
+        let longest = x.max_step();
+        if step > longest {
+            return Step::Discard(format!(
+                "with the extensions on a step is at most {longest:.6e} s (the extended stepper's piece budget); \
+                 a step of {step} s was not taken: take shorter steps"
+            ));
+        }
+        x.r_load = h.inputs.r_load;
+        x.v_base = h.inputs.v_base;
+        let [a1, a2] = h.input_rates.a_base;
+        x.a_base = [h.inputs.a_base, a1, a2];
+        x.time = time;
+        if self.fresh {
+            x.reclassify();
+            self.fresh = false;
+        }
+        x.step(step);
+        h.advance_inputs(step);
+        h.time += step;
+        (h.z, h.v) = (x.z, x.v);
+        (h.e_load, h.e_int) = (x.energies.e_load, x.energies.e_int);
+        // The extended state beyond the mirrored z, v, E_load, E_int (which
+        // check_state checks); here, off the linear path.
+        let e = &x.energies;
+        let extended = [x.current, x.v_base, e.e_in, e.e_friction, e.e_stop, e.e_diode, e.e_bat];
+        if !extended.iter().all(|y| y.is_finite()) {
+            return Step::Error("the extended state holds a non-finite number".into());
+        }
+        Step::Ok
     }
 
     fn check_input_derivative(&self, var: &Row<Self>, order: usize, value: f64) -> Result<(), String> {
@@ -467,6 +865,17 @@ impl BallScrewEhsa {
     fn output_derivative(&self, var: &Row<Self>, _order: usize) -> f64 {
         match var.tag {
             Q(q) => self.harvester.quantity_rates()[q as usize],
+            Slot::Energy(which @ (Energy::In | Energy::Stored)) => {
+                let q = self.harvester.quantities();
+                let base_velocity = q[Quantity::VBody as usize] - q[Quantity::V as usize];
+                // The base's power -F_base y', less the damping's for the store.
+                let input_power = -q[Quantity::FBase as usize] * base_velocity;
+                let v = q[Quantity::V as usize];
+                match which {
+                    Energy::In => input_power,
+                    _ => input_power - q[Quantity::CEq as usize] * v * v,
+                }
+            }
             _ => 0.0,
         }
     }
@@ -500,6 +909,8 @@ impl BallScrewEhsa {
         for (vr, value) in unknowns.iter().zip(out) {
             *value = match table[*vr as usize].tag {
                 Q(id) => q[id as usize].du,
+                Slot::Energy(Energy::In) => input_energy(&params, &q, self.stored_at_start).du,
+                Slot::Energy(Energy::Stored) => stored_energy(&params, &q).du,
                 _ => 0.0,
             };
         }
@@ -532,6 +943,10 @@ impl Model for BallScrewEhsa {
     fn new() -> Self {
         Self {
             harvester: Harvester::new(Params::PAPER, Inputs::PAPER, 0.0),
+            ext: Extensions::OFF,
+            stored_at_start: None,
+            extended: None,
+            fresh: false,
         }
     }
 
@@ -542,14 +957,29 @@ impl Model for BallScrewEhsa {
         for (&vr, value) in vrs.iter().zip(out) {
             let var = &table[vr as usize];
             *value = match var.tag {
-                Q(id) => quantities.get_or_insert_with(|| self.harvester.quantities())[id as usize],
+                Q(id) => quantities.get_or_insert_with(|| self.quantities())[id as usize],
                 _ => var.value(self),
             };
         }
     }
 
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        // The values one by one passed the table's rules; here what they
+        // must be together (F_s >= F_c, k_stop > 0 with end stops, ...).
+        self.ext.check()?;
+        self.extended = None;
+        if !self.ext.is_off() {
+            self.extended = Some(Box::new(self.initial_extended()));
+            self.fresh = true;
+        }
+        self.stored_at_start = Some(stored_energy(self.harvester.params(), &self.harvester.quantities()));
+        Ok(())
+    }
+
     fn start(&mut self, start_time: f64) {
         self.harvester.restart(start_time);
+        self.stored_at_start = None;
+        self.extended = None;
     }
 
     fn time(&self) -> f64 {
@@ -558,8 +988,28 @@ impl Model for BallScrewEhsa {
 
     fn do_step(&mut self, time: f64, step: f64) -> Step {
         self.harvester.time = time;
+        if self.extended.is_some() {
+            return self.step_extended(time, step);
+        }
         self.harvester.step(step);
         Step::Ok
+    }
+
+    fn check_model_exchange(&self) -> Result<(), String> {
+        match self.extended {
+            // The regimes' switches would be event indicators, which the
+            // framework does not have yet: refused rather than integrated
+            // across them wrongly.
+            Some(_) => Err("Model Exchange with the extensions on (F_c, F_s, c_v, stroke_max, L_coil, load_type) is not supported yet: their regime switches need event indicators; use Co-Simulation, which integrates them exactly".into()),
+            None => Ok(()),
+        }
+    }
+
+    fn derivatives_refused(&self) -> Option<&'static str> {
+        (self.extended.is_some() || !self.ext.is_off()).then_some(())
+            .map(|_| {
+            "output and directional derivatives are those of the paper's linear model and are not given with the extensions on (not implemented yet)"
+        })
     }
 
     fn check_state(&self) -> Result<(), String> {
@@ -588,7 +1038,16 @@ impl Model for BallScrewEhsa {
         if !(rates_finite && phase_finite) {
             return Err("the state holds a non-finite number".into());
         }
+        // An extended state belongs to these parameters and this time.
+        if let Some(x) = &self.extended
+            && (x.ext != self.ext || x.params != *h.params() || x.time.to_bits() != h.time.to_bits())
+        {
+            return Err("the extended state does not belong to the parameters and time it was saved with".into());
+        }
         // A step adds the integral of a square and moves time forward.
+        if !self.stored_at_start.is_none_or(f64::is_finite) {
+            return Err("the state holds a non-finite number".into());
+        }
         if h.e_load < 0.0 || h.e_int < 0.0 || h.time < h.start_time {
             return Err("the state has negative energy or a time before its start".into());
         }
@@ -647,6 +1106,19 @@ out: <code>z</code> is measured from static equilibrium.</p>
 <code>E_load</code> and <code>E_int</code> from their derivatives <code>v</code>, <code>a</code>,
 <code>P_load</code> and <code>P_int</code>; the sine is evaluated at the time of
 <code>fmi2SetTime</code>, and <code>fmi2GetDirectionalDerivative</code> gives the exact Jacobian.</p>
+<h3>Extensions (opt-in, all off by default)</h3>
+<p>Friction at the rod (<code>F_c</code> Coulomb, <code>F_s</code> static with sticking as a
+regime, <code>c_v</code> viscous), end stops (<code>stroke_max</code>, <code>k_stop</code>,
+<code>c_stop</code>; the stop force never pulls), a diode bridge into <code>R_load</code> or a
+battery (<code>load_type</code>, <code>V_d</code>, <code>V_bat</code>, <code>R_bat</code>) and a
+coil inductance <code>L_coil</code>. With any of them on, each regime is still a matrix
+exponential and the switches between regimes are located on the exact solution (to about
+1e-13 s). <code>E_in = &int; -F_base y' dt</code> is balanced by <code>E_load + E_int +
+E_friction + E_stop + E_diode + E_bat + E_stored - E_stored(0)</code> (with
+<code>k_t = k_e</code>); <code>mode</code> says which regime holds (0 without extensions).
+With extensions on: Co-Simulation only (Model Exchange is refused when initialization ends),
+no output or directional derivatives, and <code>efficiency_model = 1</code> is not implemented
+yet.</p>
 <h3>Using it</h3>
 <p>With the start values this is the paper's headline case (hard spring, 24 kg, 10 mm at 6.81 Hz,
 490 &Omega;). Set <code>A = 0</code> and drive <code>y_base</code>, <code>v_base</code>,
