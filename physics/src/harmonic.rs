@@ -80,7 +80,7 @@ fn matrix(rows: &[Vec<f64>]) -> DMatrix<f64> {
 /// `c = a b` for square column-major matrices of one size, in place (`c`
 /// distinct from `a` and `b`); plain loops, which neither allocate nor call
 /// matrixmultiply (which nalgebra uses above 5x5, with a packing buffer).
-fn mul_into(c: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>) {
+pub(crate) fn mul_into(c: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>) {
     let n = a.nrows();
     let (a, b) = (a.as_slice(), b.as_slice());
     let c = c.as_mut_slice();
@@ -105,7 +105,7 @@ const ORDER: usize = 18;
 /// and squaring of a Taylor polynomial, without allocating; or NaN where the
 /// exponent is not finite or too large for scaling and squaring: the caller's
 /// state check then refuses the step.
-fn exp_into(a: &DMatrix<f64>, t: f64, out: &mut DMatrix<f64>, w1: &mut DMatrix<f64>, w2: &mut DMatrix<f64>) {
+pub(crate) fn exp_into(a: &DMatrix<f64>, t: f64, out: &mut DMatrix<f64>, w1: &mut DMatrix<f64>, w2: &mut DMatrix<f64>) {
     let n = a.nrows();
     w1.copy_from(a);
     *w1 *= t;
@@ -226,7 +226,7 @@ pub struct HarmonicSystem {
 }
 
 /// `K - w^2 M + i w C`.
-fn dynamic_stiffness(
+pub(crate) fn dynamic_stiffness(
     mass: &DMatrix<f64>,
     damping: &DMatrix<f64>,
     stiffness: &DMatrix<f64>,

@@ -8,7 +8,9 @@
 #![forbid(unsafe_code)]
 
 mod closed_form;
+pub mod full_car;
 pub mod harmonic;
+pub mod multi_input;
 mod outputs;
 mod params;
 pub mod quarter_car;
