@@ -402,6 +402,24 @@ impl MultiInputSystem {
         );
     }
 
+    /// The change of `q''` for a change `dx` of the state and `df` of the
+    /// forces (the equations are linear in them): `M^-1 (B_f df - C dq' -
+    /// K dq)`, into `out`.
+    pub fn acceleration_response_into(&self, dx: &[f64], df: &[f64], out: &mut [f64]) {
+        let d = &*self.derived;
+        let (q, qd) = dx.split_at(d.n);
+        self.solve_mass(
+            |k| {
+                let mut sum = 0.0;
+                for j in 0..d.n {
+                    sum -= d.damping[(k, j)] * qd[j] + d.stiffness[(k, j)] * q[j];
+                }
+                sum + (0..d.forces).map(|j| d.b_f[(k, j)] * df[j]).sum::<f64>()
+            },
+            out,
+        );
+    }
+
     /// `q'''` given `q'` and `q''` at `t` and the forces' rates `f_rate`,
     /// into `out`: the time derivative of the equations of motion.
     pub fn jerk_into(&self, qd: &[f64], qdd: &[f64], t: f64, f_rate: &[f64], out: &mut [f64]) {

@@ -14,7 +14,9 @@ FMU2 = paths.fmu("BallScrewEHSA").parent
 FMU3 = FMU2 / "fmi3"
 OUTPUTS = {
     "BallScrewEHSA": ["z", "v", "a", "F_base", "P_avg", "E_load"],
+    "FullCarRide": ["heave", "pitch", "roll", "y_hub_fl", "a_hub_rr", "v_body_rl", "F_tyre_fr"],
     "QuarterCarRoad": ["y_hub", "v_hub", "a_hub", "F_tyre"],
+    "SkyhookController": ["R_load", "c_des", "c_strut"],
     "SpringDamper": ["x", "v", "a"],
 }
 
@@ -54,7 +56,7 @@ def test_co_simulation_is_bit_identical_to_fmi2(name):
         assert np.array_equal(r3[n], r2[n]), n
 
 
-@pytest.mark.parametrize("name", ["BallScrewEHSA", "QuarterCarRoad"])
+@pytest.mark.parametrize("name", ["BallScrewEHSA", "FullCarRide", "QuarterCarRoad"])
 def test_model_exchange_with_cvode_matches_fmi2_and_the_exact_answer(name):
     kwargs = dict(output=OUTPUTS[name], output_interval=1e-2, validate=True)
     exact = fmpy.simulate_fmu(str(FMU2 / f"{name}.fmu"), **kwargs)

@@ -1,0 +1,1 @@
+fmu_conformance::suite!(full_car_ride);

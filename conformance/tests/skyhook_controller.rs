@@ -1,0 +1,1 @@
+fmu_conformance::suite!(skyhook_controller);
