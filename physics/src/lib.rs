@@ -17,6 +17,7 @@ pub mod quarter_car;
 pub mod road;
 mod scalar;
 mod stepper;
+pub mod strut;
 
 pub use closed_form::{SineResponse, optimal_load};
 pub use outputs::{Point, Quantity, evaluate, time_derivatives};

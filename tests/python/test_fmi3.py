@@ -14,6 +14,7 @@ FMU2 = paths.fmu("BallScrewEHSA").parent
 FMU3 = FMU2 / "fmi3"
 OUTPUTS = {
     "BallScrewEHSA": ["z", "v", "a", "F_base", "P_avg", "E_load"],
+    "BallScrewStrut": ["F_strut", "stroke", "v_stroke", "P_load", "E_load"],
     "FullCarRide": ["heave", "pitch", "roll", "y_hub_fl", "a_hub_rr", "v_body_rl", "F_tyre_fr"],
     "QuarterCarRoad": ["y_hub", "v_hub", "a_hub", "F_tyre"],
     "SkyhookController": ["R_load", "c_des", "c_strut"],

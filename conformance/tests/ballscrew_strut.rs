@@ -1,0 +1,1 @@
+fmu_conformance::suite!(ballscrew_strut);

@@ -1,0 +1,5 @@
+//! The fuzz target of `ballscrew_strut`: fmu_conformance::fuzz's deserialize_state,
+//! call_sequence or fmi3_call_sequence, picked by the first byte.
+#![no_main]
+
+fmu_conformance::fuzz_target!(ballscrew_strut);
