@@ -1,0 +1,301 @@
+"""The full car with four harvesters as an SSP 1.0 archive, generated from one description,
+and the masters that run it.
+
+The system: ``car`` (FullCarRide, its passive struts set to zero) and ``strut_fl`` ...
+``strut_rr`` (BallScrewStrut, the harvester between body corner and hub). Per corner the car's
+body-corner motion drives the strut's top, its hub motion the strut's bottom, and the strut's
+force drives the car's ``F_strut_*`` (docs/model-notes.md, Sect. 10).
+
+``write()`` makes ``target/cosim/FullCarEHSA.ssp``: ``SystemStructure.ssd``, the two FMUs under
+``resources/`` and one parameter set per case, ``resources/<case>.ssv``. Each component binds
+the default case's file; a case's file names each parameter once, by its variable name, and the
+two component kinds share no parameter name, so binding the same file to every component sets
+each parameter on the components that have it (SSP skips names a component lacks, as libcosim
+does). Component-level bindings are what libcosim's SSP loader reads (it ignores system-level
+ones and the binding ``prefix``).
+
+``run_fmpy()`` is the project's master: it reads the archive (the .ssd, a case's .ssv, the FMUs)
+and runs libcosim's fixed-step Jacobi scheme with fmpy; ``run_libcosim()`` runs the archive in
+libcosim's SSP loader.
+"""
+
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import fmpy
+import numpy as np
+
+from . import paths
+from .fmu import FmuInstance, unique_name
+
+SSP = paths.TARGET / "cosim" / "FullCarEHSA.ssp"
+CORNERS = ["fl", "fr", "rl", "rr"]
+CAR = "car"
+STRUTS = {c: f"strut_{c}" for c in CORNERS}
+COMPONENTS = {CAR: "FullCarRide", **{s: "BallScrewStrut" for s in STRUTS.values()}}
+
+# The car's outputs that move each strut's ends, and the strut's force back.
+_TOP_BOTTOM = [
+    ("x_body", "x_top"),
+    ("v_body", "v_top"),
+    ("a_body", "a_top"),
+    ("y_hub", "x_bottom"),
+    ("v_hub", "v_bottom"),
+    ("a_hub", "a_bottom"),
+]
+
+
+def connections():
+    """(start element, start connector, end element, end connector), every link of the system."""
+    links = []
+    for corner, strut in STRUTS.items():
+        links += [(CAR, f"{car}_{corner}", strut, end) for car, end in _TOP_BOTTOM]
+        links.append((strut, "F_strut", CAR, f"F_strut_{corner}"))
+    return links
+
+
+# The harvester of the monolithic reference (examples/full_car_reference.rs): Table 1 on a
+# 20 kN/m spring at 10 Ohm; the car's own struts removed (the harvester brings spring and damper).
+_HARVESTER = {"k": 20000.0, "R_load": 10.0}
+_NO_PASSIVE_STRUT = {"k_s_front": 0.0, "k_s_rear": 0.0, "c_s_front": 0.0, "c_s_rear": 0.0}
+CASES = {
+    # A 5-cm, 2-m bump under the left wheels at 72 km/h: heave, pitch and roll.
+    "bump_left": {**_NO_PASSIVE_STRUT, **_HARVESTER, "road": 1, "road_sides": 1, "speed": 20.0},
+    # The same bump under both tracks: no roll.
+    "bump_both": {**_NO_PASSIVE_STRUT, **_HARVESTER, "road": 1, "road_sides": 0, "speed": 20.0},
+    # ISO 8608 class C, coherent tracks, 50 km/h.
+    "iso_c_50": {
+        **_NO_PASSIVE_STRUT,
+        **_HARVESTER,
+        "road": 3,
+        "road_class": 2,
+        "tracks": 1,
+        "speed": 50.0 / 3.6,
+    },
+}
+DEFAULT_CASE = "bump_left"
+# The example's keys for each case (examples/full_car_reference.rs).
+REFERENCE_ARGS = {
+    "bump_left": {"road": "bump", "sides": "left", "speed": 20.0, "k": 20000.0, "r_load": 10.0},
+    "bump_both": {"road": "bump", "sides": "both", "speed": 20.0, "k": 20000.0, "r_load": 10.0},
+    "iso_c_50": {"road": "iso", "class": 2, "tracks": "coherent", "speed": 50.0 / 3.6, "k": 20000.0, "r_load": 10.0},
+}
+
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+for _prefix, _uri in NS.items():
+    ET.register_namespace(_prefix, _uri)
+
+
+def _q(prefix, tag):
+    return f"{{{NS[prefix]}}}{tag}"
+
+
+_SSC_TYPE = {"Real": "Real", "Integer": "Integer", "Boolean": "Boolean"}
+
+
+def _variables(model_identifier):
+    md = fmpy.read_model_description(str(paths.require_fmu(model_identifier)))
+    return {v.name: v for v in md.modelVariables}
+
+
+def ssv(case):
+    """The .ssv text of a case: one ParameterSet named after it."""
+    types = {}
+    for identifier in set(COMPONENTS.values()):
+        for name, v in _variables(identifier).items():
+            types.setdefault(name, v.type)
+    root = ET.Element(_q("ssv", "ParameterSet"), {"version": "1.0", "name": case})
+    parameters = ET.SubElement(root, _q("ssv", "Parameters"))
+    for name, value in CASES[case].items():
+        parameter = ET.SubElement(parameters, _q("ssv", "Parameter"), {"name": name})
+        kind = types[name]
+        text = repr(float(value)) if kind == "Real" else str(int(value))
+        ET.SubElement(parameter, _q("ssv", kind), {"value": text})
+    ET.indent(root)
+    return ET.tostring(root, encoding="unicode", xml_declaration=True)
+
+
+def ssd(default_case=DEFAULT_CASE, t_end=2.0):
+    """The SystemStructure.ssd text: the components with every connector the system uses
+    (connections and parameters), their bindings to the default case, the connections."""
+    used = {name: set() for name in COMPONENTS}
+    for start, start_conn, end, end_conn in connections():
+        used[start].add(start_conn)
+        used[end].add(end_conn)
+    root = ET.Element(_q("ssd", "SystemStructureDescription"), {"name": "FullCarEHSA", "version": "1.0"})
+    system = ET.SubElement(
+        root,
+        _q("ssd", "System"),
+        {"name": "FullCarEHSA", "description": "FullCarRide with a BallScrewStrut harvester at each corner"},
+    )
+    elements = ET.SubElement(system, _q("ssd", "Elements"))
+    for name, identifier in COMPONENTS.items():
+        variables = _variables(identifier)
+        component = ET.SubElement(
+            elements,
+            _q("ssd", "Component"),
+            {"name": name, "type": "application/x-fmu-sharedlibrary", "source": f"resources/{identifier}.fmu"},
+        )
+        connectors = ET.SubElement(component, _q("ssd", "Connectors"))
+        names = used[name] | {p for p in CASES[default_case] if p in variables}
+        for connector in sorted(names, key=lambda n: variables[n].valueReference):
+            v = variables[connector]
+            ET.SubElement(
+                ET.SubElement(connectors, _q("ssd", "Connector"), {"name": connector, "kind": v.causality}),
+                _q("ssc", _SSC_TYPE[v.type]),
+            )
+        bindings = ET.SubElement(component, _q("ssd", "ParameterBindings"))
+        ET.SubElement(bindings, _q("ssd", "ParameterBinding"), {"source": f"resources/{default_case}.ssv"})
+    links = ET.SubElement(system, _q("ssd", "Connections"))
+    for start, start_conn, end, end_conn in connections():
+        ET.SubElement(
+            links,
+            _q("ssd", "Connection"),
+            {"startElement": start, "startConnector": start_conn, "endElement": end, "endConnector": end_conn},
+        )
+    ET.SubElement(root, _q("ssd", "DefaultExperiment"), {"startTime": "0.0", "stopTime": repr(float(t_end))})
+    ET.indent(root)
+    return ET.tostring(root, encoding="unicode", xml_declaration=True)
+
+
+def write(path=SSP, default_case=DEFAULT_CASE):
+    """Writes the archive (from the packaged FMUs of target/fmu); returns its path."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_suffix(".ssp.partial")
+    with zipfile.ZipFile(partial, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+        archive.writestr("SystemStructure.ssd", ssd(default_case))
+        for identifier in sorted(set(COMPONENTS.values())):
+            archive.write(paths.require_fmu(identifier), f"resources/{identifier}.fmu")
+        for case in CASES:
+            archive.writestr(f"resources/{case}.ssv", ssv(case))
+    os.replace(partial, path)
+    return path
+
+
+# --- reading an archive ----------------------------------------------------------------
+
+
+def read(directory):
+    """An extracted archive's system: {component: (fmu path, [.ssv paths])} and the connections."""
+    directory = Path(directory)
+    root = ET.parse(directory / "SystemStructure.ssd").getroot()
+    system = root.find("ssd:System", NS)
+    components = {}
+    for component in system.find("ssd:Elements", NS).findall("ssd:Component", NS):
+        sources = [
+            directory / b.get("source") for b in component.findall("ssd:ParameterBindings/ssd:ParameterBinding", NS)
+        ]
+        components[component.get("name")] = (directory / component.get("source"), sources)
+    links = [
+        (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+        for c in system.find("ssd:Connections", NS).findall("ssd:Connection", NS)
+    ]
+    return components, links
+
+
+def parameters(ssv_path):
+    """{name: value} of a .ssv file (a path or a file object) (Real as float, Integer as int, Boolean as bool)."""
+    values = {}
+    for p in ET.parse(ssv_path).getroot().findall("ssv:Parameters/ssv:Parameter", NS):
+        (value,) = list(p)
+        kind = value.tag.split("}")[1]
+        text = value.get("value")
+        values[p.get("name")] = {"Real": float, "Integer": int, "Boolean": lambda s: s == "true"}[kind](text)
+    return values
+
+
+# Signals the masters record: (component, variable).
+SIGNALS = [(CAR, q) for q in ("heave", "pitch", "roll")] + [
+    (STRUTS[c], q) for c in CORNERS for q in ("stroke", "v_stroke", "F_strut", "P_load", "E_load")
+]
+
+
+def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS):
+    """Runs the archive with fmpy by libcosim's fixed-step Jacobi scheme: every FMU steps from
+    the same time, then every connected input takes its output's new value (held over the next
+    step). `case` picks resources/<case>.ssv instead of the bound default. Returns
+    {"time": ..., "component.variable": ...} over the communication points."""
+    with tempfile.TemporaryDirectory() as tmp:
+        with zipfile.ZipFile(ssp) as archive:
+            archive.extractall(tmp)
+        components, links = read(tmp)
+        instances = {}
+        try:
+            for name, (fmu, sources) in components.items():
+                instance = FmuInstance(str(fmu), name=unique_name(name))
+                instances[name] = instance
+                if case is not None:
+                    sources = [Path(tmp) / "resources" / f"{case}.ssv"]
+                for source in sources:
+                    # As SSP allows and libcosim does: a name the component lacks is skipped.
+                    instance.set({k: v for k, v in parameters(source).items() if k in instance.vr})
+            return _jacobi(instances, links, step, t_end, signals)
+        finally:
+            for instance in instances.values():
+                instance.close()
+
+
+def _jacobi(instances, links, step, t_end, signals):
+    def transfer():
+        values = {link: instances[link[0]].get(link[1]) for link in links}
+        for (_, _, end, end_conn), value in values.items():
+            instances[end].set({end_conn: value})
+
+    for f in instances.values():
+        f.slave.setupExperiment(startTime=0.0)
+        f.slave.enterInitializationMode()
+        f.time = f.start = 0.0
+    transfer()
+    for f in instances.values():
+        f.slave.exitInitializationMode()
+    transfer()
+    steps = int(round(t_end / step))
+    record = {f"{c}.{v}": np.empty(steps + 1) for c, v in signals}
+    record["time"] = np.arange(steps + 1) * step
+
+    def sample(i):
+        for c, v in signals:
+            record[f"{c}.{v}"][i] = instances[c].get(v)
+
+    sample(0)
+    for i in range(steps):
+        t = i * step
+        h = (i + 1) * step - t
+        for f in instances.values():
+            f.slave.doStep(t, h)
+        sample(i + 1)
+        transfer()
+    return record
+
+
+def run_libcosim(step, t_end, ssp=SSP, signals=SIGNALS):
+    """Runs the archive in libcosim's SSP loader (its default parameter sets, the fixed-step
+    algorithm at `step`); the same record as run_fmpy."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    # libcosim's durations are integer nanoseconds.
+    execution = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * 1e9)))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    index = {c: execution.slave_index_from_instance_name(c) for c, _ in signals}
+    refs = {(c, v.name.decode()): v.reference for c, i in index.items() for v in execution.slave_variables(i)}
+    steps = int(round(t_end / step))
+    record = {f"{c}.{v}": np.empty(steps + 1) for c, v in signals}
+    record["time"] = np.arange(steps + 1) * step
+    for i in range(steps + 1):
+        if i > 0:
+            execution.step(1)
+        for c, v in signals:
+            (record[f"{c}.{v}"][i],) = observer.last_real_values(index[c], [refs[(c, v)]])
+    return record

@@ -1,0 +1,142 @@
+"""The full car with four harvesters as SSP 1.0 (ehsa_fmu.ssp, python/ehsa_fmu/ssp.py):
+target/cosim/FullCarEHSA.ssp valid against the SSP 1.0 schemas that fmpy ships, run by
+libcosim's SSP loader and by the project's fmpy master, and the Jacobi coupling error against
+the exact monolithic full car. Short horizons (under a second)."""
+
+import io
+import zipfile
+from pathlib import Path
+
+import fmpy
+import numpy as np
+import pytest
+from ehsa_fmu import paths, ssp, vehicle
+from lxml import etree
+
+SCHEMAS = Path(fmpy.__file__).parent / "ssp" / "schema"
+
+
+@pytest.fixture(scope="module")
+def archive(tmp_path_factory):
+    for identifier in set(ssp.COMPONENTS.values()):
+        if not paths.fmu(identifier).is_file():
+            pytest.fail(f"{identifier}.fmu is missing: run `cargo fmu` first", pytrace=False)
+    return ssp.write()
+
+
+@pytest.fixture(scope="module")
+def files(archive):
+    with zipfile.ZipFile(archive) as z:
+        return {name: z.read(name) for name in z.namelist()}
+
+
+def schema(name):
+    return etree.XMLSchema(etree.parse(str(SCHEMAS / name)))
+
+
+def test_the_archive_holds_the_ssd_the_fmus_and_one_ssv_per_case(files):
+    expected = {"SystemStructure.ssd", "resources/FullCarRide.fmu", "resources/BallScrewStrut.fmu"}
+    expected |= {f"resources/{case}.ssv" for case in ssp.CASES}
+    assert set(files) == expected
+    # The FMUs are the packaged ones, byte for byte.
+    for identifier in ("FullCarRide", "BallScrewStrut"):
+        assert files[f"resources/{identifier}.fmu"] == paths.fmu(identifier).read_bytes()
+
+
+def test_the_ssd_is_valid_ssp_1_0(files):
+    description = schema("SystemStructureDescription.xsd")
+    document = etree.fromstring(files["SystemStructure.ssd"])
+    assert description.validate(document), description.error_log
+    assert document.get("version") == "1.0"
+
+
+@pytest.mark.parametrize("case", sorted(ssp.CASES))
+def test_every_ssv_is_valid_ssp_1_0(files, case):
+    values = schema("SystemStructureParameterValues.xsd")
+    document = etree.fromstring(files[f"resources/{case}.ssv"])
+    assert values.validate(document), values.error_log
+    assert document.get("name") == case
+
+
+def test_each_parameter_of_a_case_belongs_to_exactly_one_component_kind(files):
+    # One .ssv is bound to every component, so a name both kinds had would be set on both.
+    kinds = {
+        identifier: {v.name for v in fmpy.read_model_description(str(paths.fmu(identifier))).modelVariables}
+        for identifier in set(ssp.COMPONENTS.values())
+    }
+    for case in ssp.CASES:
+        for name in ssp.parameters(io.BytesIO(files[f"resources/{case}.ssv"])):
+            owners = [k for k, names in kinds.items() if name in names]
+            assert len(owners) == 1, (case, name, owners)
+
+
+def test_every_connection_joins_an_output_to_an_input_of_the_same_unit(archive, tmp_path):
+    with zipfile.ZipFile(archive) as z:
+        z.extractall(tmp_path)
+    components, links = ssp.read(tmp_path)
+    assert len(links) == 7 * len(ssp.CORNERS)
+    variables = {
+        name: {v.name: v for v in fmpy.read_model_description(str(fmu)).modelVariables}
+        for name, (fmu, _) in components.items()
+    }
+    for start, start_conn, end, end_conn in links:
+        out, inp = variables[start][start_conn], variables[end][end_conn]
+        assert (out.causality, inp.causality) == ("output", "input")
+        assert out.unit == inp.unit, (start_conn, end_conn)
+    # Every input of the car and the struts is driven, but R_load (set by the case).
+    for name, vs in variables.items():
+        driven = {e for _, _, el, e in links if el == name}
+        assert {v.name for v in vs.values() if v.causality == "input"} - driven <= {"R_load"}
+
+
+@pytest.fixture(scope="module")
+def libcosim_run(archive):
+    return ssp.run_libcosim(1e-3, 0.4)
+
+
+@pytest.fixture(scope="module")
+def fmpy_run(archive):
+    return ssp.run_fmpy(1e-3, 0.4)
+
+
+def test_libcosim_and_the_fmpy_master_agree_to_rounding(libcosim_run, fmpy_run):
+    # The same algorithm (fixed-step Jacobi) over the same FMUs: measured 4e-15 of each
+    # signal's scale; 1e-12 leaves room for the order of floating-point sums.
+    for name, values in fmpy_run.items():
+        scale = np.max(np.abs(values))
+        assert np.max(np.abs(libcosim_run[name] - values)) <= 1e-12 * scale, name
+
+
+def test_libcosim_applies_the_bound_case(libcosim_run, archive):
+    # bump_left rolls the car; bump_both (same bump on both tracks) does not: libcosim's
+    # roll is that of its default case, and so the .ssv reached it.
+    both = ssp.run_fmpy(1e-3, 0.4, case="bump_both")
+    assert np.max(np.abs(libcosim_run["car.roll"])) > 1e-3
+    assert np.max(np.abs(both["car.roll"])) < 1e-12
+
+
+@pytest.fixture(scope="module")
+def exact(archive):
+    return vehicle.reference(0.8, 1e-4, **ssp.REFERENCE_ARGS[ssp.DEFAULT_CASE])
+
+
+def jacobi_error(step, exact):
+    run = ssp.run_fmpy(step, 0.8)
+    every = int(round(step / 1e-4))
+    errors = []
+    for corner in ssp.CORNERS:
+        ref = exact[f"stroke_{corner}"][::every][: len(run["time"])]
+        errors.append(np.max(np.abs(run[f"strut_{corner}.stroke"] - ref)))
+    scale = max(np.max(np.abs(exact[f"stroke_{c}"])) for c in ssp.CORNERS)
+    return max(errors) / scale
+
+
+def test_the_coupled_car_converges_to_the_monolithic_one_at_first_order(exact):
+    # Jacobi holds each link over a step: a first-order coupling error (halving the step
+    # halves it; 1.6..2.4 allows for the higher-order terms). Measured: 2.7e-2 of the
+    # largest stroke at 1 ms, 5.3e-2 at 2 ms; the strut's inertance (16 kg on a 40-kg hub)
+    # sees the hub's acceleration a step late, which dominates. The monolithic car has the
+    # same parameters, so this also checks that the case reached every FMU.
+    e2, e1 = jacobi_error(2e-3, exact), jacobi_error(1e-3, exact)
+    assert e1 < 0.05, e1
+    assert 1.6 < e2 / e1 < 2.4, (e2, e1)
