@@ -7,8 +7,9 @@ body-corner motion drives the strut's top, its hub motion the strut's bottom, an
 force drives the car's ``F_strut_*`` (docs/model-notes.md, Sect. 10).
 
 ``write()`` makes ``target/cosim/FullCarEHSA.ssp``: ``SystemStructure.ssd``, the two FMUs under
-``resources/`` and one parameter set per case, ``resources/<case>.ssv``. Each component binds
-the default case's file; a case's file names each parameter once, by its variable name, and the
+``resources/`` and one parameter set per case, ``resources/<case>.ssv`` (its ParameterSet named
+after the case). Each component binds every case's file, the default case first: libcosim
+applies the first binding, Ecos the set named at its ``init``. A case's file names each parameter once, by its variable name, and the
 two component kinds share no parameter name, so binding the same file to every component sets
 each parameter on the components that have it (SSP skips names a component lacks, as libcosim
 does). Component-level bindings are what libcosim's SSP loader reads (it ignores system-level
@@ -16,7 +17,7 @@ ones and the binding ``prefix``).
 
 ``run_fmpy()`` is the project's master: it reads the archive (the .ssd, a case's .ssv, the FMUs)
 and runs libcosim's fixed-step Jacobi scheme with fmpy; ``run_libcosim()`` runs the archive in
-libcosim's SSP loader.
+libcosim's SSP loader, ``run_ecos()`` in Ecos's (ecospy). All three are the same algorithm.
 """
 
 import os
@@ -124,7 +125,8 @@ def ssv(case):
 
 def ssd(default_case=DEFAULT_CASE, t_end=2.0):
     """The SystemStructure.ssd text: the components with every connector the system uses
-    (connections and parameters), their bindings to the default case, the connections."""
+    (connections and parameters), their bindings to every case (the default first), the
+    connections."""
     used = {name: set() for name in COMPONENTS}
     for start, start_conn, end, end_conn in connections():
         used[start].add(start_conn)
@@ -152,7 +154,8 @@ def ssd(default_case=DEFAULT_CASE, t_end=2.0):
                 _q("ssc", _SSC_TYPE[v.type]),
             )
         bindings = ET.SubElement(component, _q("ssd", "ParameterBindings"))
-        ET.SubElement(bindings, _q("ssd", "ParameterBinding"), {"source": f"resources/{default_case}.ssv"})
+        for case in [default_case, *(c for c in CASES if c != default_case)]:
+            ET.SubElement(bindings, _q("ssd", "ParameterBinding"), {"source": f"resources/{case}.ssv"})
     links = ET.SubElement(system, _q("ssd", "Connections"))
     for start, start_conn, end, end_conn in connections():
         ET.SubElement(
@@ -212,16 +215,26 @@ def parameters(ssv_path):
     return values
 
 
-# Signals the masters record: (component, variable).
-SIGNALS = [(CAR, q) for q in ("heave", "pitch", "roll")] + [
-    (STRUTS[c], q) for c in CORNERS for q in ("stroke", "v_stroke", "F_strut", "P_load", "E_load")
-]
+def _set_name(ssv_path):
+    return ET.parse(ssv_path).getroot().get("name")
+
+
+# Signals the masters record: (component, variable). The car's are its states (or follow from
+# them); a strut's stroke, force and power follow from its inputs, so a master that reads
+# outputs before moving them to the inputs (libcosim, this project's) sees them a step late
+# against one that reads after (Ecos); its E_load is a state.
+SIGNALS = (
+    [(CAR, q) for q in ("heave", "pitch", "roll")]
+    + [(CAR, f"stroke_{c}") for c in CORNERS]
+    + [(STRUTS[c], q) for c in CORNERS for q in ("stroke", "v_stroke", "F_strut", "P_load", "E_load")]
+)
+STATE_SIGNALS = [f"{c}.{v}" for c, v in SIGNALS if c == CAR or v == "E_load"]
 
 
 def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS):
     """Runs the archive with fmpy by libcosim's fixed-step Jacobi scheme: every FMU steps from
     the same time, then every connected input takes its output's new value (held over the next
-    step). `case` picks resources/<case>.ssv instead of the bound default. Returns
+    step). `case` picks the parameter set of that name instead of the first bound. Returns
     {"time": ..., "component.variable": ...} over the communication points."""
     with tempfile.TemporaryDirectory() as tmp:
         with zipfile.ZipFile(ssp) as archive:
@@ -232,9 +245,12 @@ def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS):
             for name, (fmu, sources) in components.items():
                 instance = FmuInstance(str(fmu), name=unique_name(name))
                 instances[name] = instance
-                if case is not None:
-                    sources = [Path(tmp) / "resources" / f"{case}.ssv"]
-                for source in sources:
+                # The set named `case`, else the first binding (as libcosim and Ecos do).
+                sets = [(_set_name(source), source) for source in sources]
+                chosen = [src for set_name, src in sets if set_name == case] if case is not None else [sets[0][1]]
+                if not chosen:
+                    raise ValueError(f"{name} has no parameter set named {case!r}")
+                for source in chosen:
                     # As SSP allows and libcosim does: a name the component lacks is skipped.
                     instance.set({k: v for k, v in parameters(source).items() if k in instance.vr})
             return _jacobi(instances, links, step, t_end, signals)
@@ -298,4 +314,27 @@ def run_libcosim(step, t_end, ssp=SSP, signals=SIGNALS):
             execution.step(1)
         for c, v in signals:
             (record[f"{c}.{v}"][i],) = observer.last_real_values(index[c], [refs[(c, v)]])
+    return record
+
+
+def run_ecos(step, t_end, case=DEFAULT_CASE, ssp=SSP, signals=SIGNALS):
+    """Runs the archive in Ecos (ecospy, its SSP loader, fixed step `step`) with the
+    parameter set `case`; the same record as run_fmpy."""
+    from ecospy.EcosSimulation import EcosSimulation
+    from ecospy.lib import EcosLib
+
+    # Ecos warns for each name of a case's set that a component lacks (by design, above).
+    EcosLib.set_log_level("err")
+    steps = int(round(t_end / step))
+    record = {f"{c}.{v}": np.empty(steps + 1) for c, v in signals}
+    record["time"] = np.arange(steps + 1) * step
+    with EcosSimulation(step_size=step, ssp_path=str(ssp)) as sim:
+        if not sim.init(parameter_set=case):
+            raise RuntimeError(f"Ecos did not initialise {ssp} with {case!r}: {EcosLib.get_last_error()}")
+        for i in range(steps + 1):
+            if i > 0:
+                sim.step(1)
+            for c, v in signals:
+                record[f"{c}.{v}"][i] = sim.get_real(f"{c}::{v}")
+        sim.terminate()
     return record

@@ -1,6 +1,6 @@
 """The full car with four harvesters as SSP 1.0 (ehsa_fmu.ssp, python/ehsa_fmu/ssp.py):
 target/cosim/FullCarEHSA.ssp valid against the SSP 1.0 schemas that fmpy ships, run by
-libcosim's SSP loader and by the project's fmpy master, and the Jacobi coupling error against
+libcosim's SSP loader, by Ecos's (ecospy) and by the project's fmpy master, and the Jacobi coupling error against
 the exact monolithic full car. Short horizons (under a second)."""
 
 import io
@@ -107,11 +107,30 @@ def test_libcosim_and_the_fmpy_master_agree_to_rounding(libcosim_run, fmpy_run):
         assert np.max(np.abs(libcosim_run[name] - values)) <= 1e-12 * scale, name
 
 
+def test_ecos_runs_the_same_scheme_and_reads_after_the_transfer(fmpy_run):
+    # Ecos steps every FMU, moves the outputs to the inputs, then reports: the states agree
+    # to rounding (measured 4e-14 of their scale), and the strut's outputs, which follow
+    # from its inputs, are the fmpy master's one sample later (measured 1.5e-13).
+    ecos = ssp.run_ecos(1e-3, 0.4)
+    for name, values in fmpy_run.items():
+        scale = np.max(np.abs(values))
+        if name in ssp.STATE_SIGNALS or name == "time":
+            assert np.max(np.abs(ecos[name] - values)) <= 1e-12 * scale, name
+        else:
+            assert np.max(np.abs(ecos[name][:-1] - values[1:])) <= 1e-12 * scale, name
+
+
 def test_libcosim_applies_the_bound_case(libcosim_run, archive):
     # bump_left rolls the car; bump_both (same bump on both tracks) does not: libcosim's
     # roll is that of its default case, and so the .ssv reached it.
     both = ssp.run_fmpy(1e-3, 0.4, case="bump_both")
     assert np.max(np.abs(libcosim_run["car.roll"])) > 1e-3
+    assert np.max(np.abs(both["car.roll"])) < 1e-12
+
+
+def test_ecos_picks_the_case_by_name():
+    both = ssp.run_ecos(1e-3, 0.4, case="bump_both")
+    assert np.max(np.abs(both["car.heave"])) > 1e-3
     assert np.max(np.abs(both["car.roll"])) < 1e-12
 
 
@@ -126,16 +145,16 @@ def jacobi_error(step, exact):
     errors = []
     for corner in ssp.CORNERS:
         ref = exact[f"stroke_{corner}"][::every][: len(run["time"])]
-        errors.append(np.max(np.abs(run[f"strut_{corner}.stroke"] - ref)))
+        errors.append(np.max(np.abs(run[f"car.stroke_{corner}"] - ref)))
     scale = max(np.max(np.abs(exact[f"stroke_{c}"])) for c in ssp.CORNERS)
     return max(errors) / scale
 
 
 def test_the_coupled_car_converges_to_the_monolithic_one_at_first_order(exact):
     # Jacobi holds each link over a step: a first-order coupling error (halving the step
-    # halves it; 1.6..2.4 allows for the higher-order terms). Measured: 2.7e-2 of the
-    # largest stroke at 1 ms, 5.3e-2 at 2 ms; the strut's inertance (16 kg on a 40-kg hub)
-    # sees the hub's acceleration a step late, which dominates. The monolithic car has the
+    # halves it; 1.6..2.4 allows for the higher-order terms). Measured: 3.7e-2 of the
+    # largest stroke at 1 ms, 7.2e-2 at 2 ms (every link, the accelerations that drive the
+    # strut's 16-kg inertance included, is a step late). The monolithic car has the
     # same parameters, so this also checks that the case reached every FMU.
     e2, e1 = jacobi_error(2e-3, exact), jacobi_error(1e-3, exact)
     assert e1 < 0.05, e1
