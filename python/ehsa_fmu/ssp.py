@@ -292,9 +292,12 @@ def _jacobi(instances, links, step, t_end, signals):
     return record
 
 
-def run_libcosim(step, t_end, ssp=SSP, signals=SIGNALS):
-    """Runs the archive in libcosim's SSP loader (its default parameter sets, the fixed-step
-    algorithm at `step`); the same record as run_fmpy."""
+def run_libcosim(step, t_end, case=DEFAULT_CASE, ssp=SSP, signals=SIGNALS):
+    """Runs the archive in libcosim's SSP loader (the fixed-step algorithm at `step`); the
+    same record as run_fmpy. libcosim's C API applies each component's first binding, the
+    default case, only: another `case` is refused."""
+    if case != DEFAULT_CASE:
+        raise ValueError(f"libcosim runs the archive's default case {DEFAULT_CASE!r} only, not {case!r}")
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -338,3 +341,61 @@ def run_ecos(step, t_end, case=DEFAULT_CASE, ssp=SSP, signals=SIGNALS):
                 record[f"{c}.{v}"][i] = sim.get_real(f"{c}::{v}")
         sim.terminate()
     return record
+
+
+MASTERS = {"fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos}
+TABLE_STEPS = (1e-4, 1e-3, 1e-2)
+
+
+def coupling_errors(run, exact):
+    """max |q - q_ref| / max |q_ref| over the common points, for the car's strokes (all
+    four corners together), heave, pitch and roll."""
+    every = int(round((run["time"][1] - run["time"][0]) / (exact["time"][1] - exact["time"][0])))
+    n = len(run["time"])
+
+    def error(names, refs):
+        ref = [exact[r][::every][:n] for r in refs]
+        scale = max(np.max(np.abs(r)) for r in ref)
+        return max(np.max(np.abs(run[name] - r)) for name, r in zip(names, ref, strict=True)) / scale
+
+    errors = {"stroke": error([f"{CAR}.stroke_{c}" for c in CORNERS], [f"stroke_{c}" for c in CORNERS])}
+    for q in ("heave", "pitch", "roll"):
+        errors[q] = error([f"{CAR}.{q}"], [q])
+    return errors
+
+
+def error_table(t_end=1.0, case=DEFAULT_CASE, steps=TABLE_STEPS, masters=MASTERS):
+    """The coupling error of each master at each step against the exact monolithic car
+    (examples/full_car_reference.rs), as Markdown."""
+    from . import vehicle
+
+    exact = vehicle.reference(t_end, min(steps), **REFERENCE_ARGS[case])
+    lines = [
+        f"Coupling error against the monolithic full car, case `{case}`, 0-{t_end:g} s "
+        "(max |error| / max |reference|; stroke: the four corners together)",
+        "",
+        "| master | step | stroke | heave | pitch | roll |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, master in masters.items():
+        for step in steps:
+            run = master(step, t_end, case=case)
+            e = coupling_errors(run, exact)
+            lines.append(
+                f"| {name} | {step * 1e3:g} ms | {e['stroke']:.3e} | {e['heave']:.3e} | {e['pitch']:.3e} | {e['roll']:.3e} |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    """`python -m ehsa_fmu.ssp`: writes the archive and target/cosim/error_table.md."""
+    print(paths.relative(write()))
+    table = error_table()
+    out = SSP.parent / "error_table.md"
+    out.write_text(table)
+    print(table)
+    print(paths.relative(out))
+
+
+if __name__ == "__main__":
+    main()

@@ -140,14 +140,7 @@ def exact(archive):
 
 
 def jacobi_error(step, exact):
-    run = ssp.run_fmpy(step, 0.8)
-    every = int(round(step / 1e-4))
-    errors = []
-    for corner in ssp.CORNERS:
-        ref = exact[f"stroke_{corner}"][::every][: len(run["time"])]
-        errors.append(np.max(np.abs(run[f"car.stroke_{corner}"] - ref)))
-    scale = max(np.max(np.abs(exact[f"stroke_{c}"])) for c in ssp.CORNERS)
-    return max(errors) / scale
+    return ssp.coupling_errors(ssp.run_fmpy(step, 0.8), exact)["stroke"]
 
 
 def test_the_coupled_car_converges_to_the_monolithic_one_at_first_order(exact):
