@@ -16,8 +16,9 @@ does). Component-level bindings are what libcosim's SSP loader reads (it ignores
 ones and the binding ``prefix``).
 
 ``run_fmpy()`` is the project's master: it reads the archive (the .ssd, a case's .ssv, the FMUs)
-and runs libcosim's fixed-step Jacobi scheme with fmpy; ``run_libcosim()`` runs the archive in
-libcosim's SSP loader, ``run_ecos()`` in Ecos's (ecospy). All three are the same algorithm.
+and runs libcosim's fixed-step Jacobi scheme with fmpy, or a second-order scheme that closes
+the algebraic loop and extrapolates the inputs; ``run_libcosim()`` runs the archive in
+libcosim's SSP loader, ``run_ecos()`` in Ecos's (ecospy), both the Jacobi scheme.
 """
 
 import os
@@ -231,10 +232,18 @@ SIGNALS = (
 STATE_SIGNALS = [f"{c}.{v}" for c, v in SIGNALS if c == CAR or v == "E_load"]
 
 
-def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS):
-    """Runs the archive with fmpy by libcosim's fixed-step Jacobi scheme: every FMU steps from
-    the same time, then every connected input takes its output's new value (held over the next
-    step). `case` picks the parameter set of that name instead of the first bound. Returns
+def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS, scheme="jacobi"):
+    """Runs the archive with fmpy. `scheme`:
+
+    * ``"jacobi"``: libcosim's fixed-step scheme: every FMU steps from the same time, then
+      every connected input takes its output's new value (held over the next step); the
+      outputs are read before that transfer, as libcosim's observer does. First order.
+    * ``"extrapolating"``: at each communication point the master closes the algebraic loop
+      (accelerations -> strut force -> accelerations) exactly, and likewise the loop of their
+      first derivatives, which it passes on as input derivatives, so every input moves
+      linearly over the step; outputs are read after the loop is closed. Second order.
+
+    `case` picks the parameter set of that name instead of the first bound. Returns
     {"time": ..., "component.variable": ...} over the communication points."""
     with tempfile.TemporaryDirectory() as tmp:
         with zipfile.ZipFile(ssp) as archive:
@@ -253,26 +262,27 @@ def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS):
                 for source in chosen:
                     # As SSP allows and libcosim does: a name the component lacks is skipped.
                     instance.set({k: v for k, v in parameters(source).items() if k in instance.vr})
-            return _jacobi(instances, links, step, t_end, signals)
+            schemes = {"jacobi": _jacobi, "extrapolating": _extrapolating}
+            if scheme not in schemes:
+                raise ValueError(f"unknown scheme {scheme!r} (jacobi or extrapolating)")
+            return schemes[scheme](instances, links, step, t_end, signals)
         finally:
             for instance in instances.values():
                 instance.close()
 
 
-def _jacobi(instances, links, step, t_end, signals):
-    def transfer():
-        values = {link: instances[link[0]].get(link[1]) for link in links}
-        for (_, _, end, end_conn), value in values.items():
-            instances[end].set({end_conn: value})
-
+def _drive(instances, step, t_end, signals, close, before_step=lambda: None, sample_last=False):
+    """Initialises the FMUs (closing the links in Initialization Mode and after it), then steps
+    them together; `close` moves the outputs to the inputs after every step, and the record is
+    read before it (libcosim's order) or after (`sample_last`)."""
     for f in instances.values():
         f.slave.setupExperiment(startTime=0.0)
         f.slave.enterInitializationMode()
         f.time = f.start = 0.0
-    transfer()
+    close()
     for f in instances.values():
         f.slave.exitInitializationMode()
-    transfer()
+    close()
     steps = int(round(t_end / step))
     record = {f"{c}.{v}": np.empty(steps + 1) for c, v in signals}
     record["time"] = np.arange(steps + 1) * step
@@ -285,11 +295,74 @@ def _jacobi(instances, links, step, t_end, signals):
     for i in range(steps):
         t = i * step
         h = (i + 1) * step - t
+        before_step()
         for f in instances.values():
             f.slave.doStep(t, h)
-        sample(i + 1)
-        transfer()
+        if sample_last:
+            close()
+            sample(i + 1)
+        else:
+            sample(i + 1)
+            close()
     return record
+
+
+def _jacobi(instances, links, step, t_end, signals):
+    def transfer():
+        values = {link: instances[link[0]].get(link[1]) for link in links}
+        for (_, _, end, end_conn), value in values.items():
+            instances[end].set({end_conn: value})
+
+    return _drive(instances, step, t_end, signals, transfer)
+
+
+def _fixed_point(affine, x0):
+    """x = G(x) for an affine G (A x + c), from len(x) + 1 evaluations; leaves G evaluated at x."""
+    g0 = affine(x0)
+    a = np.column_stack([affine(x0 + e) - g0 for e in np.eye(len(x0))])
+    x = x0 + np.linalg.solve(np.eye(len(x0)) - a, g0 - x0)
+    affine(x)
+    return x
+
+
+def _extrapolating(instances, links, step, t_end, signals):
+    # The tear variables: the car's strut-force inputs. At a fixed time every output is affine
+    # in the inputs, so the loop car -> struts -> car is an affine map of them, and so is the
+    # loop of their first derivatives.
+    tear = [link for link in links if link[2] == CAR]
+    forward = [link for link in links if link[2] != CAR]
+    car = instances[CAR]
+
+    def rate(name, connector):
+        f = instances[name]
+        return f.slave.getRealOutputDerivatives([f.vr[connector]], [1])[0]
+
+    def set_rate(name, connector, value):
+        f = instances[name]
+        f.slave.setRealInputDerivatives([f.vr[connector]], [1], [value])
+
+    def values_loop(force):
+        car.set({ec: x for (_, _, _, ec), x in zip(tear, force, strict=True)})
+        for start, sc, end, ec in forward:
+            instances[end].set({ec: instances[start].get(sc)})
+        return np.array([instances[start].get(sc) for start, sc, _, _ in tear])
+
+    def rates_loop(force_rate):
+        for (_, _, _, ec), x in zip(tear, force_rate, strict=True):
+            set_rate(CAR, ec, x)
+        for start, sc, end, ec in forward:
+            set_rate(end, ec, rate(start, sc))
+        return np.array([rate(start, sc) for start, sc, _, _ in tear])
+
+    state = {"force": np.zeros(len(tear)), "rate": np.zeros(len(tear))}
+
+    def close():
+        state["force"] = _fixed_point(values_loop, state["force"])
+
+    def rates():
+        state["rate"] = _fixed_point(rates_loop, state["rate"])
+
+    return _drive(instances, step, t_end, signals, close, before_step=rates, sample_last=True)
 
 
 def run_libcosim(step, t_end, case=DEFAULT_CASE, ssp=SSP, signals=SIGNALS):
@@ -343,7 +416,12 @@ def run_ecos(step, t_end, case=DEFAULT_CASE, ssp=SSP, signals=SIGNALS):
     return record
 
 
-MASTERS = {"fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos}
+MASTERS = {
+    "fmpy (Jacobi)": run_fmpy,
+    "libcosim": run_libcosim,
+    "ecos": run_ecos,
+    "fmpy (extrapolating)": lambda step, t_end, case: run_fmpy(step, t_end, case=case, scheme="extrapolating"),
+}
 TABLE_STEPS = (1e-4, 1e-3, 1e-2)
 
 

@@ -152,3 +152,15 @@ def test_the_coupled_car_converges_to_the_monolithic_one_at_first_order(exact):
     e2, e1 = jacobi_error(2e-3, exact), jacobi_error(1e-3, exact)
     assert e1 < 0.05, e1
     assert 1.6 < e2 / e1 < 2.4, (e2, e1)
+
+
+def test_the_extrapolating_master_is_second_order(exact):
+    # The loop closed exactly at each point and the inputs moved linearly by their rates:
+    # halving the step quarters the error (3..5 allows for higher-order terms). Measured
+    # 7.4e-3 at 4 ms, 1.8e-3 at 2 ms, 4.5e-4 at 1 ms (Jacobi: 3.7e-2 at 1 ms).
+    def error(step):
+        return ssp.coupling_errors(ssp.run_fmpy(step, 0.8, scheme="extrapolating"), exact)["stroke"]
+
+    e4, e2 = error(4e-3), error(2e-3)
+    assert e2 < 5e-3, e2
+    assert 3.0 < e4 / e2 < 5.0, (e4, e2)
