@@ -126,8 +126,8 @@ def ssv(case):
 
 def ssd(default_case=DEFAULT_CASE, t_end=2.0):
     """The SystemStructure.ssd text: the components with every connector the system uses
-    (connections and parameters), their bindings to every case (the default first), the
-    connections."""
+    (connections and the parameters of every case), their bindings to every case (the
+    default first), the connections."""
     used = {name: set() for name in COMPONENTS}
     for start, start_conn, end, end_conn in connections():
         used[start].add(start_conn)
@@ -147,7 +147,7 @@ def ssd(default_case=DEFAULT_CASE, t_end=2.0):
             {"name": name, "type": "application/x-fmu-sharedlibrary", "source": f"resources/{identifier}.fmu"},
         )
         connectors = ET.SubElement(component, _q("ssd", "Connectors"))
-        names = used[name] | {p for p in CASES[default_case] if p in variables}
+        names = used[name] | {p for values in CASES.values() for p in values if p in variables}
         for connector in sorted(names, key=lambda n: variables[n].valueReference):
             v = variables[connector]
             ET.SubElement(
