@@ -164,3 +164,12 @@ def test_the_extrapolating_master_is_second_order(exact):
     e4, e2 = error(4e-3), error(2e-3)
     assert e2 < 5e-3, e2
     assert 3.0 < e4 / e2 < 5.0, (e4, e2)
+
+
+def test_the_error_table_has_a_row_per_master_and_step(archive):
+    masters = {name: ssp.MASTERS[name] for name in ("libcosim", "fmpy (extrapolating)")}
+    table = ssp.error_table(t_end=0.4, steps=(2e-3, 4e-3), masters=masters).splitlines()
+    rows = [line.split("|")[1:-1] for line in table if line.startswith("| ") and "ms" in line]
+    assert [(r[0].strip(), r[1].strip()) for r in rows] == [(m, s) for m in masters for s in ("2 ms", "4 ms")]
+    # Every error a finite number below 1 (relative to the reference's largest value).
+    assert all(0.0 <= float(x) < 1.0 for r in rows for x in r[2:])
