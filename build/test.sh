@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole test suite, stage by stage: the Python environment, ruff, rustfmt,
+# The whole test suite, stage by stage: the Debian packages it needs, the Python environment, ruff, rustfmt,
 # clippy, rustdoc, `cargo fmu`, the other platforms' binaries and their tests
 # under wine and qemu-user (build/cross/test.sh), the Rust tests (the
 # conformance suite on every FMU), the load/unload leak cycles (and valgrind),
@@ -22,7 +22,7 @@ if [ $# -gt 0 ]; then
 fi
 
 names=() statuses=() details=() times=()
-total=11
+total=12
 index=0
 passed=0 failed=0
 
@@ -95,9 +95,12 @@ detail() {
 
 # The environment's PATH and FMI2_HEADERS must reach the later stages: sourced
 # in this shell, its output shown and kept through a process substitution.
+# Beyond the toolchains: valgrind (leak cycles) and libtbb12, the library of
+# Ecos that ecospy loads (tests/python/test_ssp.py).
+stage "Debian packages" bash build/debian_packages.sh valgrind libtbb12
 venv_ok=0
-index=1
-echo "== test.sh [1/$total] Python environment" >&2
+index=$((index + 1))
+echo "== test.sh [$index/$total] Python environment" >&2
 start=$(date +%s)
 if source build/venv.sh tests > >(tee "$logs/venv.log" >&2) 2>&1; then venv_ok=1; fi
 names+=("Python environment") times+=("$(($(date +%s) - start)) s")

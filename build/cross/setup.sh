@@ -71,20 +71,8 @@ done
 mkdir -p "$cross"
 
 # ---------------------------------------------------------------- 1. Debian packages
-missing=()
-for d in "${debs[@]}"; do
-    dpkg-query -W -f='${Status}\n' "$d" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$d")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    install="apt-get install -y --no-install-recommends ${missing[*]}"
-    if [ "$(id -u)" != 0 ] || ! command -v apt-get >/dev/null; then
-        die "missing Debian packages: ${missing[*]}; install them with: sudo apt-get update && sudo $install"
-    fi
-    step "apt-get install ${missing[*]}"
-    apt-get update -qq || die "apt-get update failed; then run: $install"
-    DEBIAN_FRONTEND=noninteractive $install -qq >"$cross/apt-install.log" 2>&1 ||
-        { cat "$cross/apt-install.log" >&2; die "$install failed (log: $cross/apt-install.log)"; }
-fi
+[ ${#debs[@]} -eq 0 ] || LOG="$cross/apt-install.log" bash "$root/build/debian_packages.sh" "${debs[@]}" >/dev/null ||
+    die "Debian packages for ${platforms[*]}: see above"
 step "Debian packages: ${debs[*]:-none needed}"
 
 # ---------------------------------------------------------------- 2. the standard library of each target

@@ -9,13 +9,16 @@
 
 mod closed_form;
 pub mod extended;
+pub mod full_car;
 pub mod harmonic;
+pub mod multi_input;
 mod outputs;
 mod params;
 pub mod quarter_car;
 pub mod road;
 mod scalar;
 mod stepper;
+pub mod strut;
 
 pub use closed_form::{SineResponse, optimal_load};
 pub use outputs::{Point, Quantity, evaluate, time_derivatives};
