@@ -13,23 +13,27 @@
 # only on failure. Without valgrind ($VALGRIND, default valgrind) it fails,
 # unless VALGRIND_OPTIONAL=1.
 #
-# Timing (2 cores, shared): under valgrind a cycle costs 0.4-0.65 s per FMU
-# (SpringDamper-BallScrewEHSA), as the code is translated again after each
-# unload: 3 FMUs take 3.6 s plus ~1.45 s per cycle. The default of 80 cycles
-# makes phase (b) ~2 min: the whole script took 126 s with the binary already
-# built, and takes ~3 min when the release build (~50 s) comes first. Phase
-# (a) takes ~3 s.
+# How many cycles under valgrind: memcheck reports every block still lost at
+# exit, so a leak of any single cycle shows after that cycle; more cycles only
+# repeat the same path (the first load, then the loads after an unload). The
+# default of 20 runs that repeated path 19 times per FMU; the growth over many
+# cycles is phase (a)'s job (1000 cycles, exact heap counts).
+#
+# Timing (2 cores, shared): under valgrind a cycle costs 0.4-0.65 s per FMU,
+# as the code is translated again after each unload: the 12 FMUs of the
+# workspace (6 FMI 2.0, 6 FMI 3.0) x 20 cycles take about 3 min. Phase (a)
+# takes a few seconds.
 #
 # The full run under valgrind, 1000 cycles per FMU: measured 1415 s (23.6 min)
-# for the three FMUs, 0 bytes lost, 0 errors. valgrind keeps translations of
-# the unloaded code, so its RSS reached 2.0 GB.
+# for the three FMUs of then, 0 bytes lost, 0 errors. valgrind keeps
+# translations of the unloaded code, so its RSS reached 2.0 GB.
 #
 #   VALGRIND_CYCLES=1000 build/valgrind_cycles.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 CYCLES=${LEAK_CYCLES:-1000}
-VALGRIND_CYCLES=${VALGRIND_CYCLES:-80}
+VALGRIND_CYCLES=${VALGRIND_CYCLES:-20}
 VALGRIND=${VALGRIND:-valgrind}
 LOGS=target/valgrind_cycles
 BIN=target/release/dlopen_cycles
