@@ -4,7 +4,10 @@
 
 writes into target/paper/: fig2_damping.png, table2.csv, table2.md, fig3_power.png,
 fig3_steady.png, fig3_power.csv, grid_full.csv, optimum.csv, optimum.md, comfort.png,
-comfort.csv and report.md (the paper's printed figures beside ours, and why they differ).
+comfort.csv and report.md (the paper's printed figures beside ours, and why they differ),
+and, beyond the paper, realistic.md with realistic_fig3.png, realistic_efficiency.png and
+their CSVs: the harvester with +-50 mm end stops and a 12-V battery behind a diode bridge
+(the FMU's extensions; --no-realistic skips it).
 
 The simulations run in parallel on a local process pool (all cores by default), or with
 --scheduler on a Dask distributed cluster, with the same code. The library is
@@ -17,7 +20,7 @@ import time
 
 from ehsa_fmu import paths
 from ehsa_fmu import reference as ref
-from ehsa_fmu.study import outputs, paper, parallel, report, study
+from ehsa_fmu.study import outputs, paper, parallel, realistic, realistic_report, report, study
 from ehsa_fmu.study import runs as fmu_mod
 
 DEFAULT_FMU = str(paths.fmu("BallScrewEHSA"))
@@ -45,6 +48,9 @@ def parse_args(argv=None):
     ap.add_argument("--masses", type=_floats, default=paper.MASSES, help="comma-separated sprung masses, kg")
     ap.add_argument("--loads", type=_floats, default=paper.LOADS, help="comma-separated load resistances, Ohm")
     ap.add_argument("--no-optimum", action="store_true", help="skip the optimum-load searches")
+    ap.add_argument(
+        "--no-realistic", action="store_true", help="skip the realistic section (stroke limit, battery, bench)"
+    )
     ap.add_argument("--no-progress", action="store_true", help="no progress bars")
     ap.add_argument(
         "--check-long-step",
@@ -64,8 +70,10 @@ def run_study(
     loads=paper.LOADS,
     optimum=True,
     progress=True,
+    realistic_section=False,
 ):
-    """Runs the study and writes every file into `out`. Returns the results (dict)."""
+    """Runs the study and writes every file into `out`. Returns the results (dict).
+    realistic_section: also the realistic harvester (realistic.md; the command line's default)."""
     if not os.path.isfile(fmu_path):
         raise SystemExit(f"{paths.relative(fmu_path)} is missing: run `cargo fmu` first (build/run.sh does)")
     os.makedirs(out, exist_ok=True)
@@ -83,6 +91,9 @@ def run_study(
             t = time.perf_counter()
             opt_rows = study.run_optimum(runner, panel_list, masses)
             timing["optimum searches"] = time.perf_counter() - t
+        real = run_realistic(runner, panel_list, masses, optimum) if realistic_section else None
+        if real:
+            timing["realistic section"] = real["timing"]["total"]
     t = time.perf_counter()
     table = study.table2(blob)
     curve = study.damping_curve(blob)
@@ -107,6 +118,16 @@ def run_study(
         outputs.write_optimum(out, opt_rows)
     timing["tables and figures"] = time.perf_counter() - t
     timing["total"] = time.perf_counter() - t_all
+    if real:
+        real["text"], real["key"] = realistic_report.write(
+            out,
+            fig3_rows=real["fig3"],
+            optimum_rows=real["optimum"],
+            efficiency_rows=real["efficiency"],
+            reference=real["reference"],
+            timing=real["timing"],
+            runner_description=description,
+        )
     complete = len(panel_list) == 4 and tuple(masses) == paper.MASSES and tuple(loads) == paper.LOADS
     report.write_report(
         out,
@@ -119,8 +140,10 @@ def run_study(
         fmu_path=fmu_path,
         complete=complete,
         sensitivity=study.quoted_sensitivity(blob),
+        realistic=real and realistic_report.summary(real["key"]),
     )
     return {
+        "realistic": real,
         "rows": rows,
         "table2": table,
         "damping": curve,
@@ -129,6 +152,26 @@ def run_study(
         "timing": timing,
         "runner": description,
     }
+
+
+def run_realistic(runner, panel_list, masses, optimum=True):
+    """The realistic section's runs (ehsa_fmu.study.realistic): results and timing (dict)."""
+    timing = {}
+    t_all = t = time.perf_counter()
+    fig3_rows = realistic.run_fig3(runner, panel_list, masses)
+    timing["Fig. 3 runs"] = time.perf_counter() - t
+    t = time.perf_counter()
+    opt_rows = realistic.run_optimum(runner, panel_list) if optimum else []
+    timing["optimum searches"] = time.perf_counter() - t
+    t = time.perf_counter()
+    eff_rows = realistic.run_efficiency(runner)
+    timing["bench"] = time.perf_counter() - t
+    t = time.perf_counter()
+    reference = realistic.reference_check(runner.blob)
+    timing["scipy reference"] = time.perf_counter() - t
+    timing["total"] = time.perf_counter() - t_all
+    res = {"fig3": fig3_rows, "optimum": opt_rows, "efficiency": eff_rows, "reference": reference, "timing": timing}
+    return res
 
 
 def check_long_step(fmu_path):
@@ -169,6 +212,7 @@ def main(argv=None):
         loads=args.loads,
         optimum=not args.no_optimum,
         progress=not args.no_progress,
+        realistic_section=not args.no_realistic,
     )
     rows = res["rows"]
     print(
@@ -181,6 +225,9 @@ def main(argv=None):
             f"  {text}: paper {watts:g} W, FMU 20-s mean {row['P_mean_20s']:.1f} W "
             f"({(row['P_mean_20s'] - watts) / watts:+.1%}), steady {row['P_steady']:.1f} W"
         )
+    real = res["realistic"]
+    if real:
+        print("realistic section: " + ", ".join(f"{k} {v:.2f} s" for k, v in real["timing"].items()))
     print(f"wrote {os.path.relpath(args.out)}/: " + ", ".join(sorted(os.listdir(args.out))))
 
 

@@ -153,8 +153,20 @@ def _quoted_rows(rows):
 
 
 def write_report(
-    folder, *, rows, table, curve, optimum, timing, runner_description, fmu_path, complete, sensitivity=None
+    folder,
+    *,
+    rows,
+    table,
+    curve,
+    optimum,
+    timing,
+    runner_description,
+    fmu_path,
+    complete,
+    sensitivity=None,
+    realistic=None,
 ):
+    """report.md; `realistic`: the realistic section's summary (Markdown) that links realistic.md."""
     c_of = dict(curve)
     out = []
     w = out.append
@@ -545,6 +557,9 @@ def write_report(
         "suspension for ride), now with numbers.\n"
     )
     w(text)
+
+    if realistic:
+        w(realistic)
 
     # --- cross-checks
     w("## Cross-checks (closed form, Python, not used for any result)\n")
