@@ -119,6 +119,7 @@ def run_study(
     timing["tables and figures"] = time.perf_counter() - t
     timing["total"] = time.perf_counter() - t_all
     if real:
+        t = time.perf_counter()
         real["text"], real["key"] = realistic_report.write(
             out,
             fig3_rows=real["fig3"],
@@ -128,6 +129,8 @@ def run_study(
             timing=real["timing"],
             runner_description=description,
         )
+        timing["realistic files"] = real["timing"]["files"] = time.perf_counter() - t
+        timing["total"] = time.perf_counter() - t_all
     complete = len(panel_list) == 4 and tuple(masses) == paper.MASSES and tuple(loads) == paper.LOADS
     report.write_report(
         out,

@@ -257,6 +257,16 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
     bats = _select(fig3_rows, config="battery")
     silent = [r for r in bats if r["E_bat"] == 0.0]
     c_bat = ref.c_eq(ref.PAPER, rl.R_BAT)
+    lin_by = {(r["panel"], r["m"]): r for r in lin_rows}
+    res_bat = [
+        b for b in bats if lin_by.get((b["panel"], b["m"])) and lin_by[(b["panel"], b["m"])]["z_max"] >= rl.STROKE_MAX
+    ]
+    gain = [
+        b["P_harvest"] / lin_by[(b["panel"], b["m"])]["P_harvest"]
+        for b in bats
+        if (b["panel"], b["m"]) in lin_by and b["P_harvest"] > lin_by[(b["panel"], b["m"])]["P_harvest"]
+    ]
+    gained = [(a, b) for a, b in outside if b["P_harvest"] > a["P_harvest"]]
     key["stops_unchanged_inside"] = (len(inside), same)
     w(
         text + ".\n\nWhat changed against the linear model, and why:\n\n"
@@ -267,18 +277,34 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
         + (f"{min(cut):.2f} to {max(cut):.2f} times the linear power. " if cut else "nothing different. ")
         + "The stops take part of the energy (`E_stop`: their damping and the spring energy lost when a "
         "contact releases) and detune the oscillator, so the rod's velocity, which the generator "
-        f"converts, is bounded by the 50-mm stroke. The {len(inside)} cases whose linear stroke stays "
+        "converts, is bounded by the 50-mm stroke. "
+        + (
+            "Where the excitation is above the linear resonance ("
+            + ", ".join(f"({a['panel']}) {a['m']:g} kg" for a, _b in gained)
+            + ") the stops stiffen the suspension and move its effective resonance towards the excitation: "
+            "more power, not less. "
+            if gained
+            else ""
+        )
+        + f"The {len(inside)} cases whose linear stroke stays "
         f"inside ±50 mm are unchanged (largest relative difference {same:.1e}).\n"
         "2. **The battery fixes the voltage, not the resistance.** Behind the bridge the current flows "
         f"only while |V_emf| > V_bat + 2 V_d = {rl.V_BAT + 2 * rl.V_D:g} V, i.e. stroke velocity above "
         f"{1e3 * rl.threshold_velocity():.1f} mm/s (EMF constant k_e k_g eta_g / (d eta_b) = "
         f"{rl.emf_per_velocity():.2f} V s/m from Table 1), and then through R_int + R_bat = "
         f"{paper.R_INT + rl.R_BAT:g} Ω only: above the threshold the battery damps like a ~10-Ω load "
-        f"(c_eq at R_load = R_bat is {c_bat:.0f} N s/m, 25 times the 490-Ω value), below it not at all. "
-        "So the resonant strokes shrink to a few mm and their power with them, while the heavy, "
-        "off-resonance cases (the body nearly still, the stroke about the base amplitude) gain from the "
-        f"strong damping; {len(silent)} of the {len(bats)} cases never reach the threshold and charge "
-        "nothing.\n"
+        f"(c_eq at R_load = R_bat is {c_bat:.0f} N s/m, {c_bat / ref.c_eq(ref.PAPER, r_max):.0f} times the "
+        f"{r_max:g}-Ω value), below it not at all. So the resonant strokes shrink to "
+        + (
+            f"{1e3 * min(b['z_max'] for b in res_bat):.0f}-{1e3 * max(b['z_max'] for b in res_bat):.0f} mm "
+            if res_bat
+            else ""
+        )
+        + "and their power with them, while the heavy, above-resonance cases (the body nearly still, the "
+        "stroke about the base amplitude, its velocity above the threshold) gain from the strong damping: "
+        f"{len(gain)} of the {len(bats)} cases charge more than the linear model delivers at {r_max:g} Ω, "
+        + (f"up to {max(gain):.2f} times. " if gain else "")
+        + f"{len(silent)} never reach the threshold and charge nothing.\n"
     )
 
     # --- the optimum
@@ -310,7 +336,8 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
                 r["bridge_P_opt"],
             )
         w(
-            "For each panel's resonant mass, bounded Brent over log10 R_load in [0, 5] (xatol 1e-3) on the "
+            "For each panel's resonant mass, bounded Brent over log10 R_load in "
+            f"[{math.log10(rl.R_BOUNDS[0]):g}, {math.log10(rl.R_BOUNDS[1]):g}] (xatol {rl.LOG_XATOL:g}) on the "
             "FMU's 20-s mean power: the linear model (the paper's), the linear model restricted to loads "
             "whose largest stroke stays within ±50 mm (the load where it reaches 50 mm, by brentq, when "
             "the unconstrained optimum exceeds it), and the model with the ±50 mm stops and a 0.7-V "
@@ -334,6 +361,19 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
                 body,
             )
         )
+        stops_490 = []
+        for r in optimum_rows:
+            s490 = _row(fig3_rows, panel=r["panel"], m=r["m"], config="stops", R_load=paper.LOADS[-1])
+            if s490:
+                stops_490.append(
+                    f"({r['panel']}) {r['bridge_P_opt']:.4g} W at {r['bridge_R_opt']:.4g} Ω against "
+                    f"{s490['P_harvest']:.4g} W at 490 Ω"
+                )
+        if stops_490:
+            w(
+                "\nWith the stops, the best load is well inside the paper's 10-490 Ω range, and worth "
+                "choosing: " + "; ".join(stops_490) + " (the resistor without the bridge, from the Fig. 3 runs).\n"
+            )
         w(
             "\nThe linear optimum at resonance is a high load (light electrical damping) with strokes far "
             "beyond any strut; restricting the stroke moves the optimum to the load whose damping keeps "
