@@ -122,9 +122,11 @@ def test_the_stroke_limited_linear_optimum_is_where_the_stroke_reaches_the_limit
 def test_the_optimum_with_stops_is_near_the_stroke_limited_linear_one(blob):
     """The paper's case c (16 kg at 2.92 Hz, resonant): the linear optimum's stroke is far
     beyond 50 mm; with the stops and a bridge the optimum load is within 5 % of the linear
-    load whose stroke is 50 mm (measured 1 %), and its power within 5 % (measured 1 %).
-    A narrow range and a coarse xatol keep it to ~15 runs."""
-    item = ("c", paper.K_SOFT, 16.0, 2.92, (100.0, 1.0e4), 0.02)
+    load whose stroke is 50 mm (measured 1 %), and its power within 5 % (measured 1 %). Into
+    a battery, the best voltage (measured 154 V) charges several times more than 12 V (1.9 W
+    against 21.5 W measured) and takes the stroke to the limit. Narrow ranges and a coarse
+    xatol keep it to ~30 runs."""
+    item = ("c", paper.K_SOFT, 16.0, 2.92, (100.0, 1.0e4), (30.0, 1000.0), 0.03)
     row = realistic.optimum_task(item, blob)
     assert row["linear_z_max"] > 4.0 * realistic.STROKE_MAX
     assert row["limited_z_max"] == pytest.approx(realistic.STROKE_MAX, rel=1e-4)
@@ -132,6 +134,11 @@ def test_the_optimum_with_stops_is_near_the_stroke_limited_linear_one(blob):
     assert row["bridge_R_opt"] == pytest.approx(row["limited_R"], rel=0.05)
     assert row["bridge_P_opt"] == pytest.approx(row["limited_P"], rel=0.05)
     assert row["bridge_z_max"] < realistic.STROKE_MAX + 0.005
+    at_12 = realistic.run(instance(blob), paper.K_SOFT, 16.0, 2.92, 490.0, realistic.BATTERY)
+    assert 100.0 < row["battery_V_opt"] < 250.0
+    assert row["battery_P_opt"] > 5.0 * at_12["P_harvest"]
+    assert row["battery_z_max"] == pytest.approx(realistic.STROKE_MAX, rel=0.05)
+    assert all(isinstance(row[c], float) for c in ("linear_R_opt", "limited_R", "bridge_R_opt", "battery_V_opt"))
 
 
 def test_the_section_writes_its_files_and_report_md_links_them(fmu_path, tmp_path, monkeypatch):

@@ -9,6 +9,8 @@ Modules:
 - ``study``       the study itself: grid, Table 2, Fig. 2, optimum load, comfort
 - ``outputs``     the CSV, Markdown and PNG files
 - ``report``      report.md, with the verdicts on the paper's claims computed from the results
+- ``realistic``   beyond the paper: end stops, a battery behind a diode bridge, a bench efficiency
+                  curve, through the FMU's extensions (``realistic_report`` writes realistic.md)
 
 Every number of the study comes out of the FMU; ``ehsa_fmu.reference`` (the closed form) is
 never used to produce a result, only to fill the labelled cross-check columns.

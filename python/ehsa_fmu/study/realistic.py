@@ -65,6 +65,7 @@ BENCH_PERIODS = 4
 
 ENERGIES = ("E_in", "E_load", "E_int", "E_friction", "E_stop", "E_diode", "E_bat", "E_stored")
 R_BOUNDS = (1.0, 1.0e5)  # Ohm, as the linear optimum's search
+V_BOUNDS = (1.0, 1.0e3)  # V, the battery voltage's search (above ~400 V nothing conducts at A = 10 mm)
 LOG_XATOL = 1e-3  # in log10(R): 0.23 % in R; the maximum is flat, P moves ~1e-6 there
 
 
@@ -170,19 +171,27 @@ def run_fig3(runner, panel_list, masses=paper.MASSES, loads=None):
 
 
 def optimum_task(item, blob):
-    """For one case: the linear model's optimum of the 20-s mean, the largest 20-s mean of the
-    linear model whose stroke stays within STROKE_MAX, and the optimum with end stops and a
-    diode bridge into R_load."""
-    panel, k, m, f, bounds, xatol = item
+    """For one case: the linear model's optimum of the 20-s mean over R_load, the largest 20-s
+    mean of the linear model whose stroke stays within STROKE_MAX, the optimum over R_load
+    with the end stops and a diode bridge into R_load, and with the end stops and the bridge
+    into a battery the battery voltage that charges most (what a DC-DC converter between
+    bridge and battery would present; R_load plays no part there)."""
+    panel, k, m, f, r_bounds, v_bounds, xatol = item
     fmu = instance(blob)
     out = {"panel": panel, "k": k, "m": m, "f": f}
-    lo, hi = (math.log10(b) for b in bounds)
-    for name, config in (("linear", "linear"), ("bridge", "bridge")):
+    searches = (
+        ("linear", "R", r_bounds, lambda x: (x, CONFIGS["linear"])),
+        ("bridge", "R", r_bounds, lambda x: (x, CONFIGS["bridge"])),
+        ("battery", "V", v_bounds, lambda x: (paper.LOADS[-1], {**BATTERY, "V_bat": x})),
+    )
+    for name, var, (b_lo, b_hi), setting in searches:
+        lo, hi = math.log10(b_lo), math.log10(b_hi)
         cache = {}
 
-        def evaluate(u, config=config, cache=cache):
+        def evaluate(u, setting=setting, cache=cache):
             if u not in cache:
-                cache[u] = run(fmu, k, m, f, 10.0**u, CONFIGS[config])
+                r_load, ext = setting(10.0**u)
+                cache[u] = run(fmu, k, m, f, r_load, ext)
             return cache[u]
 
         res = minimize_scalar(
@@ -192,7 +201,7 @@ def optimum_task(item, blob):
             options={"xatol": xatol},
         )
         best = evaluate(res.x)
-        out[f"{name}_R_opt"] = 10.0**res.x
+        out[f"{name}_{var}_opt"] = float(10.0**res.x)
         out[f"{name}_P_opt"] = best["P_harvest"]
         out[f"{name}_z_max"] = best["z_max"]
         out[f"{name}_E_stop_share"] = best["E_stop"] / best["E_in"] if best["E_in"] else 0.0
@@ -209,18 +218,18 @@ def _stroke_limited_linear(evaluate, u_opt, best, lo, hi):
     one when that stays inside, else the load where z_max = STROKE_MAX (brentq on log10 R)
     on the side of the unconstrained optimum that lowers the stroke."""
     if best["z_max"] <= STROKE_MAX:
-        return {"limited_R": 10.0**u_opt, "limited_P": best["P_harvest"], "limited_z_max": best["z_max"]}
+        return {"limited_R": float(10.0**u_opt), "limited_P": best["P_harvest"], "limited_z_max": best["z_max"]}
     # Find an end of the range whose stroke is inside; low R damps most.
     for end in (lo, hi):
         if evaluate(end)["z_max"] <= STROKE_MAX:
             u = brentq(lambda x: evaluate(x)["z_max"] - STROKE_MAX, min(end, u_opt), max(end, u_opt), xtol=1e-6)
             row = evaluate(u)
-            return {"limited_R": 10.0**u, "limited_P": row["P_harvest"], "limited_z_max": row["z_max"]}
+            return {"limited_R": float(10.0**u), "limited_P": row["P_harvest"], "limited_z_max": row["z_max"]}
     return {"limited_R": math.nan, "limited_P": math.nan, "limited_z_max": math.nan}
 
 
-def run_optimum(runner, panel_list, bounds=R_BOUNDS, xatol=LOG_XATOL):
-    items = [(p, k, RESONANT[p], f, bounds, xatol) for (p, _n, k, f) in panel_list]
+def run_optimum(runner, panel_list, r_bounds=R_BOUNDS, v_bounds=V_BOUNDS, xatol=LOG_XATOL):
+    items = [(p, k, RESONANT[p], f, r_bounds, v_bounds, xatol) for (p, _n, k, f) in panel_list]
     return runner.map(optimum_task, items, "realistic optimum (Brent)", unit="search")
 
 

@@ -50,10 +50,15 @@ OPTIMUM_COLUMNS = (
     "bridge_P_opt",
     "bridge_z_max",
     "bridge_E_stop_share",
+    "battery_V_opt",
+    "battery_P_opt",
+    "battery_z_max",
     "linear_nfev",
     "bridge_nfev",
+    "battery_nfev",
     "linear_at_bound",
     "bridge_at_bound",
+    "battery_at_bound",
 )
 EFFICIENCY_COLUMNS = (
     "config",
@@ -163,7 +168,11 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
     write_csv(os.path.join(folder, "realistic_efficiency.csv"), efficiency_rows, EFFICIENCY_COLUMNS)
     fig3(folder, fig3_rows)
     efficiency(folder, efficiency_rows)
-    runs = len(fig3_rows) + len(efficiency_rows) + sum(r["linear_nfev"] + r["bridge_nfev"] for r in optimum_rows)
+    runs = (
+        len(fig3_rows)
+        + len(efficiency_rows)
+        + sum(r["linear_nfev"] + r["bridge_nfev"] + r["battery_nfev"] for r in optimum_rows)
+    )
     key = {}
     out = []
     w = out.append
@@ -325,6 +334,9 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
                     f"{r['bridge_P_opt']:.4g}",
                     f"{1e3 * r['bridge_z_max']:.4g}",
                     f"{100 * r['bridge_E_stop_share']:.1f}",
+                    f"{r['battery_V_opt']:.4g}" + (" (bound)" if r["battery_at_bound"] else ""),
+                    f"{r['battery_P_opt']:.4g}",
+                    f"{1e3 * r['battery_z_max']:.4g}",
                 ]
             )
             key[f"optimum_{r['panel']}"] = (
@@ -334,6 +346,8 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
                 r["limited_P"],
                 r["bridge_R_opt"],
                 r["bridge_P_opt"],
+                r["battery_V_opt"],
+                r["battery_P_opt"],
             )
         w(
             "For each panel's resonant mass, bounded Brent over log10 R_load in "
@@ -341,7 +355,8 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
             "FMU's 20-s mean power: the linear model (the paper's), the linear model restricted to loads "
             "whose largest stroke stays within ±50 mm (the load where it reaches 50 mm, by brentq, when "
             "the unconstrained optimum exceeds it), and the model with the ±50 mm stops and a 0.7-V "
-            "diode bridge into R_load (`load_type = 1`: the harvested power is `E_load`).\n"
+            "diode bridge into R_load (`load_type = 1`: the harvested power is `E_load`), and with the stops "
+            "and the bridge into a battery the battery voltage that charges most (`E_bat`).\n"
         )
         w(
             md_table(
@@ -357,10 +372,29 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
                     "P (W)",
                     "max |z| (mm)",
                     "E_stop / E_in (%)",
+                    "stops + battery: best V_bat (V)",
+                    "P into it (W)",
+                    "max |z| (mm)",
                 ],
                 body,
             )
         )
+        bat12 = []
+        for r in optimum_rows:
+            b12 = _row(fig3_rows, panel=r["panel"], m=r["m"], config="battery")
+            if b12:
+                bat12.append(
+                    f"({r['panel']}) {r['battery_P_opt']:.4g} W at {r['battery_V_opt']:.3g} V against "
+                    f"{b12['P_harvest']:.4g} W at 12 V"
+                )
+        if bat12:
+            w(
+                "\nInto a battery the 'load' is its voltage: the last columns search V_bat "
+                f"(log10 over [{math.log10(rl.V_BOUNDS[0]):g}, {math.log10(rl.V_BOUNDS[1]):g}]), which a DC-DC "
+                "converter between bridge and battery would set. A fixed 12-V battery is far below the "
+                "best voltage at resonance: " + "; ".join(bat12) + ". The higher voltage damps less "
+                "(the bridge conducts only near the velocity peaks) and lets the stroke grow to the limit.\n"
+            )
         stops_490 = []
         for r in optimum_rows:
             s490 = _row(fig3_rows, panel=r["panel"], m=r["m"], config="stops", R_load=paper.LOADS[-1])
