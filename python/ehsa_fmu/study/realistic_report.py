@@ -126,31 +126,57 @@ def fig3(folder, rows):
 
 
 def efficiency(folder, rows):
-    fig, ax = plt.subplots(figsize=(8.0, 5.0))
+    """Left: efficiency against frequency per amplitude (FMU points, closed-form lines);
+    right: the same points against the peak stroke velocity A w, with the power in."""
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(13.0, 5.2))
     amplitudes = sorted({r["A"] for r in rows if r["config"] == "battery"})
+    v_th = rl.threshold_velocity()
     for i, a in enumerate(amplitudes):
         sel = sorted(_select(rows, A=a, config="battery"), key=lambda r: r["f"])
         color = COLORS[i % len(COLORS)]
         ax.semilogx([r["f"] for r in sel], [r["eta"] for r in sel], "o", color=color, ms=5)
-        # The closed form on a fine grid (a line), the FMU at the points.
-        fine = [sel[0]["f"] * (sel[-1]["f"] / sel[0]["f"]) ** (j / 200.0) for j in range(201)]
+        fine = [sel[0]["f"] * (sel[-1]["f"] / sel[0]["f"]) ** (j / 400.0) for j in range(401)]
         ax.semilogx(
             fine,
             [rl.bench_efficiency(a, f) for f in fine],
             "-",
             color=color,
             lw=1.2,
-            label=f"A = {1e3 * a:g} mm (threshold {rl.threshold_velocity() / (2 * math.pi * a):.2f} Hz)",
+            label=f"A = {1e3 * a:g} mm (threshold {v_th / (2 * math.pi * a):.2f} Hz)",
+        )
+        ax2.semilogx(
+            [r["v_peak"] for r in sel], [r["eta"] for r in sel], "o", color=color, ms=5, label=f"A = {1e3 * a:g} mm"
         )
     lin = sorted(_select(rows, config="linear"), key=lambda r: r["f"])
     if lin:
         ax.semilogx([r["f"] for r in lin], [r["eta"] for r in lin], "ks--", ms=5, label="paper's model, 490 Ω (any A)")
+    bat = [r for r in rows if r["config"] == "battery"]
+    if bat:
+        v_lo, v_hi = min(r["v_peak"] for r in bat), max(r["v_peak"] for r in bat)
+        fine_v = [v_lo * (v_hi / v_lo) ** (j / 400.0) for j in range(401)]
+        ax2.semilogx(
+            fine_v, [rl.bench_efficiency(v, 1.0 / (2 * math.pi)) for v in fine_v], "k-", lw=1, label="closed form"
+        )
+        ax2.axvline(v_th, color="0.5", ls=":", label=f"threshold {1e3 * v_th:.1f} mm/s")
+        ax3 = ax2.twinx()
+        pos = sorted((r for r in bat if r["P_in"] > 0.0 and r["eta"] > 0.0), key=lambda r: r["v_peak"])
+        ax3.loglog([r["v_peak"] for r in pos], [r["eta"] * r["P_in"] for r in pos], "v", color="0.35", ms=4)
+        ax3.set_ylabel("power into the battery (W), ▼", color="0.35")
+    for a_ in (ax, ax2):
+        a_.xaxis.set_major_formatter(ScalarFormatter())
+        a_.xaxis.set_minor_formatter(NullFormatter())
+        a_.set_ylim(0, 1.3)
+        a_.grid(True, which="both", alpha=0.25)
+        a_.set_ylabel("efficiency: battery energy / mechanical energy in")
     ax.set_xlabel("excitation frequency f (Hz)")
-    ax.set_ylabel("efficiency: battery energy / mechanical energy in")
-    ax.set_ylim(0, 1.02)
-    ax.grid(True, which="both", alpha=0.25)
-    ax.legend(fontsize=9, loc="upper right")
-    ax.set_title("Bench test (stroke imposed): 12-V battery behind a 0.7-V bridge; FMU (●), closed form (—)")
+    ax2.set_xlabel("peak stroke velocity A w (m/s)")
+    ax.legend(fontsize=8, loc="upper center", ncol=2)
+    ax2.legend(fontsize=8, loc="upper right", ncol=2)
+    ax.set_title("against frequency: FMU (●), closed form (—)", fontsize=10)
+    ax2.set_title("against peak stroke velocity: one curve", fontsize=10)
+    fig.suptitle("Bench test (stroke imposed): a 12-V battery behind a 0.7-V diode bridge", fontsize=12)
     fig.tight_layout()
     fig.savefig(os.path.join(folder, "realistic_efficiency.png"), dpi=120)
     plt.close(fig)
@@ -303,7 +329,7 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
         f"{rl.emf_per_velocity():.2f} V s/m from Table 1), and then through R_int + R_bat = "
         f"{paper.R_INT + rl.R_BAT:g} Ω only: above the threshold the battery damps like a ~10-Ω load "
         f"(c_eq at R_load = R_bat is {c_bat:.0f} N s/m, {c_bat / ref.c_eq(ref.PAPER, r_max):.0f} times the "
-        f"{r_max:g}-Ω value), below it not at all. So the resonant strokes shrink to "
+        f"{r_max:g}-Ω value), below it not at all. So the strokes beyond ±50 mm shrink to "
         + (
             f"{1e3 * min(b['z_max'] for b in res_bat):.0f}-{1e3 * max(b['z_max'] for b in res_bat):.0f} mm "
             if res_bat
@@ -396,6 +422,7 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
                 "(the bridge conducts only near the velocity peaks) and lets the stroke grow to the limit.\n"
             )
         stops_490 = []
+        in_range = [r for r in optimum_rows if paper.LOADS[0] <= r["bridge_R_opt"] <= paper.LOADS[-1]]
         for r in optimum_rows:
             s490 = _row(fig3_rows, panel=r["panel"], m=r["m"], config="stops", R_load=paper.LOADS[-1])
             if s490:
@@ -405,8 +432,10 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
                 )
         if stops_490:
             w(
-                "\nWith the stops, the best load is well inside the paper's 10-490 Ω range, and worth "
-                "choosing: " + "; ".join(stops_490) + " (the resistor without the bridge, from the Fig. 3 runs).\n"
+                f"\nWith the stops the best load is the stroke-limited one, {len(in_range)} of {len(optimum_rows)} "
+                "inside the paper's 10-490 Ω range, and worth choosing: "
+                + "; ".join(stops_490)
+                + " (the resistor without the bridge, from the Fig. 3 runs).\n"
             )
         w(
             "\nThe linear optimum at resonance is a high load (light electrical damping) with strokes far "
@@ -519,6 +548,14 @@ def summary(key):
         lines.append(
             f"- ({panel}) quoted case at 490 Ω: linear {p_lin:.1f} W, with the stops {p_stop:.1f} W, into the "
             f"battery {p_bat:.1f} W."
+        )
+    for panel, (r_lin, p_lin, r_lim, p_lim, r_br, p_br, v_bat, p_bat) in sorted(
+        (k[8:], v) for k, v in key.items() if k.startswith("optimum_")
+    ):
+        lines.append(
+            f"- ({panel}) optimum: linear {p_lin:.4g} W at {r_lin:.4g} Ω (stroke unbounded); with the stroke "
+            f"within ±50 mm {p_lim:.4g} W at {r_lim:.4g} Ω; with the stops and a bridge {p_br:.4g} W at "
+            f"{r_br:.4g} Ω; into a battery at its best voltage {p_bat:.4g} W at {v_bat:.3g} V."
         )
     if "eta_best" in key:
         eta, a, f = key["eta_best"]
