@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 usage() {
     cat <<'EOF'
-usage: bash build/run.sh [--paper [OPTIONS] | --cosim [OPTIONS] | --help]
+usage: bash build/run.sh [--paper [OPTIONS] | --cosim [OPTIONS] | --vehicle [OPTIONS] | --help]
 
   (no argument)      build target/fmu/*.fmu and simulate the paper's three headline
                      cases through fmpy (prints a table)
@@ -15,6 +15,10 @@ usage: bash build/run.sh [--paper [OPTIONS] | --cosim [OPTIONS] | --help]
                      --scheduler ADDRESS)
   --cosim [OPTIONS]  the co-simulation report with a quarter car into target/cosim/
                      (OPTIONS: see `bash build/run.sh --cosim --help`)
+  --vehicle [OPTIONS] the full car with four harvesters into target/vehicle/report.md:
+                     ISO 8608 power per corner, a one-sided bump, comfort against harvest
+                     for fixed loads and the skyhook (OPTIONS: see
+                     `bash build/run.sh --vehicle --help`; ~7 min on 2 cores)
   --help, -h         this text
 
 The first run sets up target/venv (~550 MB, a few minutes) and builds the FMUs in
@@ -24,7 +28,7 @@ EOF
 
 case "${1:-}" in
     "") job=headline ;;
-    --paper | --cosim) job="${1#--}"; shift ;;
+    --paper | --cosim | --vehicle) job="${1#--}"; shift ;;
     -h | --help) usage; exit 0 ;;
     *)
         echo "build/run.sh: unknown argument '$1'" >&2
@@ -38,7 +42,9 @@ if [ "$job" = headline ] && [ $# -gt 0 ]; then
     exit 2
 fi
 
-stage() { echo "== run.sh [$1/3] $2" >&2; }
+stages=3
+[ "$job" = vehicle ] && stages=4
+stage() { echo "== run.sh [$1/$stages] $2" >&2; }
 
 stage 1 "Python environment: target/venv (requirements/examples.txt)"
 source build/venv.sh examples
@@ -56,5 +62,11 @@ case "$job" in
     cosim)
         stage 3 "the co-simulation report (examples/cosim/report.py)"
         python examples/cosim/report.py "$@"
+        ;;
+    vehicle)
+        stage 3 "the monolithic full car (cargo build --release --example full_car_reference)"
+        cargo build --release --example full_car_reference
+        stage 4 "the full-car report (python -m ehsa_fmu.vehicle_report)"
+        python -m ehsa_fmu.vehicle_report "$@"
         ;;
 esac

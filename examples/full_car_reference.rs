@@ -130,6 +130,7 @@ fn main() {
         None => Box::new(std::io::stdout()),
     };
     let mut header = vec!["time".to_owned(), "heave".into(), "pitch".into(), "roll".into()];
+    header.extend(["heave_acc".into(), "pitch_acc".into(), "roll_acc".into()]);
     for c in full_car::CORNERS {
         for q in ["y_hub", "x_body", "stroke", "v_stroke", "a_body", "F_strut", "P_load"] {
             header.push(format!("{q}_{c}"));
@@ -148,7 +149,7 @@ fn main() {
         }
         let mut acc = [0.0; DOF];
         system.acceleration_into(&x, t, &[0.0; 4], &mut acc);
-        let mut row = vec![t, x[0], x[1], x[2]];
+        let mut row = vec![t, x[0], x[1], x[2], acc[0], acc[1], acc[2]];
         for i in 0..4 {
             let d = car.stroke(i);
             let e = car.body.corner(i);

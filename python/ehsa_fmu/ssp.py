@@ -1,10 +1,14 @@
 """The full car with four harvesters as an SSP 1.0 archive, generated from one description,
 and the masters that run it.
 
-The system: ``car`` (FullCarRide, its passive struts set to zero) and ``strut_fl`` ...
-``strut_rr`` (BallScrewStrut, the harvester between body corner and hub). Per corner the car's
+The system: ``car`` (FullCarRide, its passive struts set to zero), ``strut_fl`` ...
+``strut_rr`` (BallScrewStrut, the harvester between body corner and hub) and ``skyhook_fl`` ...
+``skyhook_rr`` (SkyhookController, the load of each harvester). Per corner the car's
 body-corner motion drives the strut's top, its hub motion the strut's bottom, and the strut's
-force drives the car's ``F_strut_*`` (docs/model-notes.md, Sect. 11).
+force drives the car's ``F_strut_*`` (docs/model-notes.md, Sect. 11); the car's body-corner
+and stroke velocities drive the controller, whose ``R_load`` is the strut's load. A passive
+case clamps the controller to one load (``R_min = R_max = R``); a skyhook case opens the
+range.
 
 ``write()`` makes ``target/cosim/FullCarEHSA.ssp``: ``SystemStructure.ssd``, the two FMUs under
 ``resources/`` and one parameter set per case, ``resources/<case>.ssv`` (its ParameterSet named
@@ -37,7 +41,12 @@ SSP = paths.TARGET / "cosim" / "FullCarEHSA.ssp"
 CORNERS = ["fl", "fr", "rl", "rr"]
 CAR = "car"
 STRUTS = {c: f"strut_{c}" for c in CORNERS}
-COMPONENTS = {CAR: "FullCarRide", **{s: "BallScrewStrut" for s in STRUTS.values()}}
+CONTROLLERS = {c: f"skyhook_{c}" for c in CORNERS}
+COMPONENTS = {
+    CAR: "FullCarRide",
+    **{s: "BallScrewStrut" for s in STRUTS.values()},
+    **{s: "SkyhookController" for s in CONTROLLERS.values()},
+}
 
 # The car's outputs that move each strut's ends, and the strut's force back.
 _TOP_BOTTOM = [
@@ -56,30 +65,38 @@ def connections():
     for corner, strut in STRUTS.items():
         links += [(CAR, f"{car}_{corner}", strut, end) for car, end in _TOP_BOTTOM]
         links.append((strut, "F_strut", CAR, f"F_strut_{corner}"))
+        # The controller reads the car's velocities (states: no algebraic loop through it).
+        controller = CONTROLLERS[corner]
+        links += [(CAR, f"v_body_{corner}", controller, "v_body"), (CAR, f"v_stroke_{corner}", controller, "v_stroke")]
+        links.append((controller, "R_load", strut, "R_load"))
     return links
 
 
 # The harvester of the monolithic reference (examples/full_car_reference.rs): Table 1 on a
-# 20 kN/m spring at 10 Ohm; the car's own struts removed (the harvester brings spring and damper).
-_HARVESTER = {"k": 20000.0, "R_load": 10.0}
+# 20 kN/m spring at 10 Ohm (the controller clamped to it); the car's own struts removed (the
+# harvester brings spring and damper).
+def passive(r_load):
+    """A fixed load: the controller's range closed to `r_load` (Ohm)."""
+    return {"R_min": float(r_load), "R_max": float(r_load)}
+
+
+_HARVESTER = {"k": 20000.0, **passive(10.0)}
 _NO_PASSIVE_STRUT = {"k_s_front": 0.0, "k_s_rear": 0.0, "c_s_front": 0.0, "c_s_rear": 0.0}
+_ISO_C_50 = {"road": 3, "road_class": 2, "tracks": 1, "speed": 50.0 / 3.6}
+# The skyhook: the controller's defaults (c_sky = 1500 N s/m over the paper's 10-490 Ohm).
+SKYHOOK = {"c_sky": 1500.0, "R_min": 10.0, "R_max": 490.0}
 CASES = {
     # A 5-cm, 2-m bump under the left wheels at 72 km/h: heave, pitch and roll.
     "bump_left": {**_NO_PASSIVE_STRUT, **_HARVESTER, "road": 1, "road_sides": 1, "speed": 20.0},
     # The same bump under both tracks: no roll.
     "bump_both": {**_NO_PASSIVE_STRUT, **_HARVESTER, "road": 1, "road_sides": 0, "speed": 20.0},
     # ISO 8608 class C, coherent tracks, 50 km/h.
-    "iso_c_50": {
-        **_NO_PASSIVE_STRUT,
-        **_HARVESTER,
-        "road": 3,
-        "road_class": 2,
-        "tracks": 1,
-        "speed": 50.0 / 3.6,
-    },
+    "iso_c_50": {**_NO_PASSIVE_STRUT, **_HARVESTER, **_ISO_C_50},
+    # The same road with the skyhook controlling each load.
+    "skyhook_iso_c_50": {**_NO_PASSIVE_STRUT, **_HARVESTER, **_ISO_C_50, **SKYHOOK},
 }
 DEFAULT_CASE = "bump_left"
-# The example's keys for each case (examples/full_car_reference.rs).
+# The example's keys for each passive case (examples/full_car_reference.rs).
 REFERENCE_ARGS = {
     "bump_left": {"road": "bump", "sides": "left", "speed": 20.0, "k": 20000.0, "r_load": 10.0},
     "bump_both": {"road": "bump", "sides": "both", "speed": 20.0, "k": 20000.0, "r_load": 10.0},
@@ -228,11 +245,12 @@ SIGNALS = (
     [(CAR, q) for q in ("heave", "pitch", "roll")]
     + [(CAR, f"stroke_{c}") for c in CORNERS]
     + [(STRUTS[c], q) for c in CORNERS for q in ("stroke", "v_stroke", "F_strut", "P_load", "E_load")]
+    + [(CONTROLLERS[c], "R_load") for c in CORNERS]
 )
 STATE_SIGNALS = [f"{c}.{v}" for c, v in SIGNALS if c == CAR or v == "E_load"]
 
 
-def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS, scheme="jacobi"):
+def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS, scheme="jacobi", overrides=None):
     """Runs the archive with fmpy. `scheme`:
 
     * ``"jacobi"``: libcosim's fixed-step scheme: every FMU steps from the same time, then
@@ -241,9 +259,13 @@ def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS, scheme="jacobi"):
     * ``"extrapolating"``: at each communication point the master closes the algebraic loop
       (accelerations -> strut force -> accelerations) exactly, and likewise the loop of their
       first derivatives, which it passes on as input derivatives, so every input moves
-      linearly over the step; outputs are read after the loop is closed. Second order.
+      linearly over the step; outputs are read after the loop is closed. Second order in the
+      car-strut loop. The controllers read the car's velocities (states) at the point, so
+      their ``R_load`` is known before the loop is closed and held over the step (it is
+      Discrete): a sampled controller with a zero-order hold at the communication step.
 
-    `case` picks the parameter set of that name instead of the first bound. Returns
+    `case` picks the parameter set of that name instead of the first bound; `overrides`
+    ({name: value}) then sets those parameters on every component that has them. Returns
     {"time": ..., "component.variable": ...} over the communication points."""
     with tempfile.TemporaryDirectory() as tmp:
         with zipfile.ZipFile(ssp) as archive:
@@ -262,6 +284,7 @@ def run_fmpy(step, t_end, case=None, ssp=SSP, signals=SIGNALS, scheme="jacobi"):
                 for source in chosen:
                     # As SSP allows and libcosim does: a name the component lacks is skipped.
                     instance.set({k: v for k, v in parameters(source).items() if k in instance.vr})
+                instance.set({k: v for k, v in (overrides or {}).items() if k in instance.vr})
             schemes = {"jacobi": _jacobi, "extrapolating": _extrapolating}
             if scheme not in schemes:
                 raise ValueError(f"unknown scheme {scheme!r} (jacobi or extrapolating)")
@@ -287,9 +310,16 @@ def _drive(instances, step, t_end, signals, close, before_step=lambda: None, sam
     record = {f"{c}.{v}": np.empty(steps + 1) for c, v in signals}
     record["time"] = np.arange(steps + 1) * step
 
+    by_component = {}
+    for c, v in signals:
+        by_component.setdefault(c, []).append(v)
+
     def sample(i):
-        for c, v in signals:
-            record[f"{c}.{v}"][i] = instances[c].get(v)
+        # One fmi2GetReal per component (an FMU may compute its outputs per call).
+        for c, names in by_component.items():
+            values = instances[c].slave.getReal([instances[c].vr[v] for v in names])
+            for v, value in zip(names, values, strict=True):
+                record[f"{c}.{v}"][i] = value
 
     sample(0)
     for i in range(steps):
@@ -307,11 +337,44 @@ def _drive(instances, step, t_end, signals, close, before_step=lambda: None, sam
     return record
 
 
+def _group(links, key):
+    """{component: [indices of links]} in the order the components first appear."""
+    groups = {}
+    for i, link in enumerate(links):
+        groups.setdefault(link[key], []).append(i)
+    return groups
+
+
+def _get(instances, links, rates=False):
+    """The start connectors' values (or first derivatives) of `links`, in their order, with
+    one call per component."""
+    values = [0.0] * len(links)
+    for start, indices in _group(links, 0).items():
+        f = instances[start]
+        refs = [f.vr[links[i][1]] for i in indices]
+        got = f.slave.getRealOutputDerivatives(refs, [1] * len(refs)) if rates else f.slave.getReal(refs)
+        for i, value in zip(indices, got, strict=True):
+            values[i] = value
+    return values
+
+
+def _set(instances, links, values, rates=False):
+    """Sets the end connectors of `links` to `values` (or their first derivatives), one call
+    per component."""
+    for end, indices in _group(links, 2).items():
+        f = instances[end]
+        refs = [f.vr[links[i][3]] for i in indices]
+        vals = [float(values[i]) for i in indices]
+        if rates:
+            f.slave.setRealInputDerivatives(refs, [1] * len(refs), vals)
+        else:
+            f.slave.setReal(refs, vals)
+
+
 def _jacobi(instances, links, step, t_end, signals):
     def transfer():
-        values = {link: instances[link[0]].get(link[1]) for link in links}
-        for (_, _, end, end_conn), value in values.items():
-            instances[end].set({end_conn: value})
+        # Every output read before any input moves: all links at once.
+        _set(instances, links, _get(instances, links))
 
     return _drive(instances, step, t_end, signals, transfer)
 
@@ -331,28 +394,28 @@ def _extrapolating(instances, links, step, t_end, signals):
     # loop of their first derivatives.
     tear = [link for link in links if link[2] == CAR]
     forward = [link for link in links if link[2] != CAR]
-    car = instances[CAR]
+    # R_load is Discrete (held over the step, no rate): the rate loop is car <-> struts only.
+    controllers = set(CONTROLLERS.values())
+    forward_rates = [link for link in forward if link[0] not in controllers and link[2] not in controllers]
 
-    def rate(name, connector):
-        f = instances[name]
-        return f.slave.getRealOutputDerivatives([f.vr[connector]], [1])[0]
+    # Forward links by their start component, in order (the car's, then the controllers',
+    # which read inputs the car's links have just set).
+    def stages(subset):
+        return [[subset[i] for i in indices] for indices in _group(subset, 0).values()]
 
-    def set_rate(name, connector, value):
-        f = instances[name]
-        f.slave.setRealInputDerivatives([f.vr[connector]], [1], [value])
+    forward_stages, rate_stages = stages(forward), stages(forward_rates)
 
     def values_loop(force):
-        car.set({ec: x for (_, _, _, ec), x in zip(tear, force, strict=True)})
-        for start, sc, end, ec in forward:
-            instances[end].set({ec: instances[start].get(sc)})
-        return np.array([instances[start].get(sc) for start, sc, _, _ in tear])
+        _set(instances, tear, force)
+        for stage in forward_stages:
+            _set(instances, stage, _get(instances, stage))
+        return np.array(_get(instances, tear))
 
     def rates_loop(force_rate):
-        for (_, _, _, ec), x in zip(tear, force_rate, strict=True):
-            set_rate(CAR, ec, x)
-        for start, sc, end, ec in forward:
-            set_rate(end, ec, rate(start, sc))
-        return np.array([rate(start, sc) for start, sc, _, _ in tear])
+        _set(instances, tear, force_rate, rates=True)
+        for stage in rate_stages:
+            _set(instances, stage, _get(instances, stage, rates=True), rates=True)
+        return np.array(_get(instances, tear, rates=True))
 
     state = {"force": np.zeros(len(tear)), "rate": np.zeros(len(tear))}
 
