@@ -245,7 +245,6 @@ SIGNALS = (
     [(CAR, q) for q in ("heave", "pitch", "roll")]
     + [(CAR, f"stroke_{c}") for c in CORNERS]
     + [(STRUTS[c], q) for c in CORNERS for q in ("stroke", "v_stroke", "F_strut", "P_load", "E_load")]
-    + [(CONTROLLERS[c], "R_load") for c in CORNERS]
 )
 STATE_SIGNALS = [f"{c}.{v}" for c, v in SIGNALS if c == CAR or v == "E_load"]
 

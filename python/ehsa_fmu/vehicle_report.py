@@ -7,11 +7,11 @@
    cosines; examples/full_car_reference.rs, power=1) against Zuo and Zhang's per-wheel closed
    form.
 2. Heave, pitch and roll after a one-sided bump: the monolithic car (exact) and the SSP
-   archive run by the fmpy master (extrapolating) and by Ecos (Jacobi).
+   archive run by the fmpy master (extrapolating scheme) and by Ecos (Jacobi).
 3. Comfort against harvest on class C at 50 km/h: ISO 2631-1 Wk-weighted RMS vertical body
    acceleration (heave of the centre of mass) against the harvested (load) power, for fixed
    loads across 10-490 Ohm (monolithic, exact) and for the SkyhookController at several
-   c_sky (the SSP archive's ``skyhook_iso_c_50`` case, fmpy master, extrapolating), with
+   c_sky (the SSP archive's ``skyhook_iso_c_50`` case, fmpy master, Jacobi), with
    the closed form's power as a reference line.
 
 Every function here runs on a short horizon too (tests/python/test_vehicle_report.py).
@@ -35,8 +35,11 @@ R_INT = 10.2
 # The tyre of FullCarRide and the examples (Wheel::TYPICAL), the ISO 8608 reference frequency.
 K_TYRE = 200_000.0
 N0 = 0.1
-PASSIVE_LOADS = (10.0, 20.0, 40.0, 80.0, 160.0, 320.0, 490.0)
-SKYHOOK_C = (500.0, 1500.0, 3000.0, 6000.0)
+PASSIVE_LOADS = (10.0, 40.0, 160.0, 490.0)
+SKYHOOK_C = (500.0, 1500.0, 4000.0)
+# The monolithic record's interval for the comfort statistics: Wk is below 0.14 above 80 Hz,
+# and 2 ms resolves 250 Hz.
+RIDE_DT = 2e-3
 # The trade-off's road: class C (index 2), coherent tracks, 50 km/h, as the archive's cases.
 TRADE_CLASS = 2
 TRADE_SPEED = 50.0 / 3.6
@@ -87,7 +90,7 @@ def _window(record, skip):
     return t >= skip - 1e-12
 
 
-def passive_ride(r_load, t_end, dt=1e-3, road_class=TRADE_CLASS, speed=TRADE_SPEED, skip=SKIP, **options):
+def passive_ride(r_load, t_end, dt=RIDE_DT, road_class=TRADE_CLASS, speed=TRADE_SPEED, skip=SKIP, **options):
     """A fixed load on every corner, monolithic (exact): {"P_load": total mean load power (W),
     "P_corner": {corner: W}, "a_w": Wk RMS of the heave acceleration (m/s^2)} over skip..t_end."""
     run = vehicle.reference(
@@ -305,7 +308,7 @@ def _plot_trade_off(passive, skyhook, path):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--time", type=float, default=22.0, help="seconds of each ride run (the first 2 s are skipped)")
+    parser.add_argument("--time", type=float, default=10.0, help="seconds of each ride run (the first 2 s are skipped)")
     parser.add_argument("--step", type=float, default=1e-3, help="the co-simulation's communication step (s)")
     args = parser.parse_args(argv)
     import matplotlib
@@ -375,8 +378,11 @@ def report_text(args, roads, limits, bump_errors, peaks, passive, check, skyhook
         "linear harvesters solved exactly; `power=1` gives the exact steady-state mean of the",
         "road's realisation in the frequency domain); **fmpy master** = the SSP archive",
         "`target/cosim/FullCarEHSA.ssp` run by `ehsa_fmu.ssp.run_fmpy` (FullCarRide + 4",
-        "BallScrewStrut + 4 SkyhookController), extrapolating scheme, coupling step "
-        f"{step_ms}; **Ecos** = the same archive in Ecos (Jacobi, {step_ms}).",
+        "BallScrewStrut + 4 SkyhookController) at a coupling step of "
+        f"{step_ms}, Jacobi (libcosim's scheme) on the ISO road and the extrapolating scheme",
+        f"(loop closed at each point) on the bump; **Ecos** = the same archive in Ecos (Jacobi, {step_ms}).",
+        "The extrapolating scheme is not used on the ISO road: it needs the car's output",
+        "derivatives, which FullCarRide computes per variable at ~0.3-3 ms each on a 500-cosine road.",
         "",
         "## 1. Harvested power on ISO 8608 roads (10 Ohm loads, coherent tracks)",
         "",
@@ -455,7 +461,7 @@ def report_text(args, roads, limits, bump_errors, peaks, passive, check, skyhook
         "",
         "![comfort and harvest](comfort_harvest.png)",
         "",
-        "Passive loads (engine: monolithic, exact; record at 1 ms):",
+        f"Passive loads (engine: monolithic, exact; record at {RIDE_DT * 1e3:g} ms):",
         "",
         "| R_load (Ohm) | harvested (W) | 4 x closed form (W) | a_w (m/s²) | ISO 2631-1 reaction |",
         "|---|---|---|---|---|",
@@ -474,8 +480,9 @@ def report_text(args, roads, limits, bump_errors, peaks, passive, check, skyhook
         f"({check['a_w'] / ref['a_w'] - 1:+.1e}).",
         "",
         "SkyhookController on every corner (R_min = 10, R_max = 490 Ohm; engine: fmpy master,",
-        f"extrapolating, {step_ms}: the controller samples the car's velocities at each",
-        "communication point and holds R_load over the step). Passive at the same mean R: the",
+        f"Jacobi, {step_ms}: the controller sees the car's velocities of the last communication",
+        "point and its R_load reaches the strut a step later, held over the step; the coupling",
+        "error of this engine on the passive case is given above). Passive at the same mean R: the",
         "monolithic car with every load at the skyhook's time-mean R_load; at equal harvest: the",
         "passive curve interpolated (in log power) at the skyhook's harvest.",
         "",

@@ -35,11 +35,12 @@ def schema(name):
 
 
 def test_the_archive_holds_the_ssd_the_fmus_and_one_ssv_per_case(files):
-    expected = {"SystemStructure.ssd", "resources/FullCarRide.fmu", "resources/BallScrewStrut.fmu"}
+    identifiers = ("FullCarRide", "BallScrewStrut", "SkyhookController")
+    expected = {"SystemStructure.ssd", *(f"resources/{identifier}.fmu" for identifier in identifiers)}
     expected |= {f"resources/{case}.ssv" for case in ssp.CASES}
     assert set(files) == expected
     # The FMUs are the packaged ones, byte for byte.
-    for identifier in ("FullCarRide", "BallScrewStrut"):
+    for identifier in identifiers:
         assert files[f"resources/{identifier}.fmu"] == paths.fmu(identifier).read_bytes()
 
 
@@ -74,7 +75,8 @@ def test_every_connection_joins_an_output_to_an_input_of_the_same_unit(archive, 
     with zipfile.ZipFile(archive) as z:
         z.extractall(tmp_path)
     components, links = ssp.read(tmp_path)
-    assert len(links) == 7 * len(ssp.CORNERS)
+    # Per corner: 6 car -> strut, 1 strut -> car, 2 car -> controller, 1 controller -> strut.
+    assert len(links) == 10 * len(ssp.CORNERS)
     variables = {
         name: {v.name: v for v in fmpy.read_model_description(str(fmu)).modelVariables}
         for name, (fmu, _) in components.items()
@@ -83,10 +85,10 @@ def test_every_connection_joins_an_output_to_an_input_of_the_same_unit(archive, 
         out, inp = variables[start][start_conn], variables[end][end_conn]
         assert (out.causality, inp.causality) == ("output", "input")
         assert out.unit == inp.unit, (start_conn, end_conn)
-    # Every input of the car and the struts is driven, but R_load (set by the case).
+    # Every input of every component is driven (the struts' R_load by their controllers).
     for name, vs in variables.items():
         driven = {e for _, _, el, e in links if el == name}
-        assert {v.name for v in vs.values() if v.causality == "input"} - driven <= {"R_load"}
+        assert {v.name for v in vs.values() if v.causality == "input"} == driven, name
 
 
 @pytest.fixture(scope="module")
