@@ -137,6 +137,8 @@ def ride_statistics(run, step, skip=SKIP):
         "P_corner": corner,
         "a_w": weighted_rms(run[f"{ssp.CAR}.heave_acc"][w], step),
         "R_mean": float(np.mean(loads)),
+        # The share of the time at the range's top (the skyhook force not dissipative).
+        "at_R_max": float(np.mean(loads == np.max(loads))),
     }
 
 
@@ -343,12 +345,16 @@ def main(argv=None):
     _progress(
         f"3/4 passive loads {PASSIVE_LOADS[0]:g}-{PASSIVE_LOADS[-1]:g} Ohm, {args.time:g} s each (monolithic)", start
     )
-    passive = [passive_ride(r, args.time) for r in PASSIVE_LOADS]
+    passive = []
+    for r in PASSIVE_LOADS:
+        passive.append(passive_ride(r, args.time))
+        _progress(f"   {r:g} Ohm: {passive[-1]['P_load']:.1f} W, a_w {passive[-1]['a_w']:.3f} m/s^2", start)
     # The co-simulation's own error on the same road: the 10 Ohm passive case through the master.
+    _progress("   10 Ohm through the fmpy master (its coupling error on this road)", start)
     check = cosim_ride(ssp.passive(10.0), args.time, args.step, case="iso_c_50")
-    _progress("   passive 10 Ohm through the fmpy master (its coupling error on this road)", start)
     skyhook = []
     for c_sky in SKYHOOK_C:
+        _progress(f"   skyhook c_sky = {c_sky:g} N s/m (fmpy master), then passive at its mean R", start)
         row = cosim_ride({"c_sky": c_sky}, args.time, args.step)
         row["c_sky"] = c_sky
         row["passive_same_R"] = passive_ride(row["R_mean"], args.time)
@@ -496,8 +502,34 @@ def report_text(args, roads, limits, bump_errors, peaks, passive, check, skyhook
             f"| {s['c_sky']:g} | {s['P_load']:.2f} | {s['a_w']:.4f} | {s['R_mean']:.1f} | "
             f"{same['P_load']:.2f}, {same['a_w']:.4f} | {equal} |"
         )
-    lines.append("")
+    lines += ["", *skyhook_summary(passive, skyhook), ""]
     return "\n".join(lines)
+
+
+def skyhook_summary(passive, skyhook):
+    """The trade-off's reading, from the numbers."""
+    same = [s["a_w"] / s["passive_same_R"]["a_w"] - 1 for s in skyhook]
+    equal = [s["a_w"] / s["a_w_equal_harvest"] - 1 for s in skyhook if s["a_w_equal_harvest"] is not None]
+    best = min(passive, key=lambda p: p["a_w"])
+    at_max = [s["at_R_max"] for s in skyhook]
+    lines = [
+        f"Against a fixed load at its own mean resistance the skyhook changes a_w by {min(same):+.0%} to",
+        f"{max(same):+.0%}: it damps hard where the skyhook force is dissipative, where a fixed",
+        "high resistance never damps.",
+    ]
+    if equal:
+        lines += [
+            f"Against a fixed load that harvests as much, it changes a_w by {min(equal):+.0%} to {max(equal):+.0%}.",
+            "A fixed load of a few tens of Ohm damps the heave resonance well and already passes",
+            f"most of the damper's power to the load (the most comfortable here: {best['R_mean']:g} Ohm,",
+            f"a_w {best['a_w']:.3f} m/s²); the skyhook, realised by the load alone, sits at R_max",
+            f"whenever x_body' z' <= 0 ({min(at_max):.0%}-{max(at_max):.0%} of the time here), so its mean damping is",
+            "low, and what it leaves undamped then (likely the wheel hop and the body's return",
+            "half-cycles) costs more comfort than its skyhook phases gain. The harvester's damping",
+            "range (K / (R_int + R) = 70-1725 N s/m over 10-490 Ohm) bounds what any load law can",
+            "do; the Jacobi master's one-step lag of R_load (Sect. 3 above) is a second, smaller cause.",
+        ]
+    return lines
 
 
 if __name__ == "__main__":

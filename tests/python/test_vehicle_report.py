@@ -100,7 +100,8 @@ def test_the_skyhook_case_in_ecos_and_the_fmpy_master_within_the_coupling_error(
     # reaches the strut from the controller's inputs of the point before (one step late), while
     # Ecos transfers link after link and passes on the R_load of the car's new velocities. Each
     # follows the skyhook law on its own samples, and their cars differ by less than Jacobi's
-    # coupling error at 1 ms (3.7e-2 of the stroke on the bump, README); measured: 1.6e-2.
+    # coupling error at 1 ms (3.7e-2 of the stroke on the bump, README); measured: 5e-3 to
+    # 2.4e-2 of the scale of each (pitch the largest).
     ecos = ssp.run_ecos(1e-3, 0.5, case="skyhook_iso_c_50", signals=SKYHOOK_SIGNALS)
     for c in ssp.CORNERS:
         v = {run: (r[f"car.v_body_{c}"], r[f"car.v_stroke_{c}"]) for run, r in (("fmpy", skyhook_fmpy), ("ecos", ecos))}
