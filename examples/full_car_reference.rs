@@ -12,9 +12,12 @@
 //! FullCarRide with its passive struts replaced by harvesters of Table 1 on a
 //! 20 kN/m spring at 10 Ohm. Each strut is the harvester's linear element
 //! between body corner and hub: spring k, damping c_eq(R_load), inertance
-//! m_eq - m (model notes, Sect. 10). With `power=1` it prints instead the
-//! steady-state mean load power per corner (frequency domain) and the
-//! Zuo-Zhang closed form of one wheel.
+//! m_eq - m (model notes, Sect. 10). Columns: time, heave, pitch, roll,
+//! their accelerations (heave_acc, pitch_acc, roll_acc), then per corner
+//! y_hub, x_body, stroke, v_stroke, a_body, F_strut, P_load (suffixed _fl,
+//! _fr, _rl, _rr). With `power=1` it prints instead the steady-state mean
+//! load power per corner (frequency domain) and the Zuo-Zhang closed form of
+//! one wheel.
 
 use ballscrew_ehsa::physics::Params;
 use ballscrew_ehsa::physics::full_car::{self, Body, DOF, FullCar, Sides, Strut, Tracks};

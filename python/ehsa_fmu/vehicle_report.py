@@ -527,7 +527,7 @@ def skyhook_summary(passive, skyhook):
             "low, and what it leaves undamped then (likely the wheel hop and the body's return",
             "half-cycles) costs more comfort than its skyhook phases gain. The harvester's damping",
             "range (K / (R_int + R) = 70-1725 N s/m over 10-490 Ohm) bounds what any load law can",
-            "do; the Jacobi master's one-step lag of R_load (Sect. 3 above) is a second, smaller cause.",
+            "do. The Jacobi master's one-step lag of R_load is not separated from this here.",
         ]
     return lines
 
