@@ -12,9 +12,12 @@
 //! FullCarRide with its passive struts replaced by harvesters of Table 1 on a
 //! 20 kN/m spring at 10 Ohm. Each strut is the harvester's linear element
 //! between body corner and hub: spring k, damping c_eq(R_load), inertance
-//! m_eq - m (model notes, Sect. 10). With `power=1` it prints instead the
-//! steady-state mean load power per corner (frequency domain) and the
-//! Zuo-Zhang closed form of one wheel.
+//! m_eq - m (model notes, Sect. 10). Columns: time, heave, pitch, roll,
+//! their accelerations (heave_acc, pitch_acc, roll_acc), then per corner
+//! y_hub, x_body, stroke, v_stroke, a_body, F_strut, P_load (suffixed _fl,
+//! _fr, _rl, _rr). With `power=1` it prints instead the steady-state mean
+//! load power per corner (frequency domain) and the Zuo-Zhang closed form of
+//! one wheel.
 
 use ballscrew_ehsa::physics::Params;
 use ballscrew_ehsa::physics::full_car::{self, Body, DOF, FullCar, Sides, Strut, Tracks};
@@ -130,6 +133,7 @@ fn main() {
         None => Box::new(std::io::stdout()),
     };
     let mut header = vec!["time".to_owned(), "heave".into(), "pitch".into(), "roll".into()];
+    header.extend(["heave_acc".into(), "pitch_acc".into(), "roll_acc".into()]);
     for c in full_car::CORNERS {
         for q in ["y_hub", "x_body", "stroke", "v_stroke", "a_body", "F_strut", "P_load"] {
             header.push(format!("{q}_{c}"));
@@ -148,7 +152,7 @@ fn main() {
         }
         let mut acc = [0.0; DOF];
         system.acceleration_into(&x, t, &[0.0; 4], &mut acc);
-        let mut row = vec![t, x[0], x[1], x[2]];
+        let mut row = vec![t, x[0], x[1], x[2], acc[0], acc[1], acc[2]];
         for i in 0..4 {
             let d = car.stroke(i);
             let e = car.body.corner(i);
