@@ -248,13 +248,19 @@ impl Derived {
     }
 }
 
+/// The most coordinates a [`MultiInputSystem`] takes: its right-hand sides
+/// live on the stack, so that no evaluation allocates (the full car has 7).
+pub const MAX_COORDINATES: usize = 32;
+
 impl MultiInputSystem {
-    /// Needs an invertible mass matrix; the stiffness may be singular.
+    /// Needs an invertible mass matrix of at most [`MAX_COORDINATES`] rows;
+    /// the stiffness may be singular.
     pub fn new(m: &MultiInput) -> Self {
         let mass = matrix(&m.mass);
         let damping = matrix(&m.damping);
         let stiffness = matrix(&m.stiffness);
         let n = mass.nrows();
+        assert!(n <= MAX_COORDINATES, "{n} coordinates, at most {MAX_COORDINATES}");
         let nf = m.forces.len();
         let mass_inv = mass.clone().try_inverse().expect("invertible mass matrix");
         let b_f = DMatrix::from_fn(n, nf, |i, j| m.forces[j][i]);
@@ -415,8 +421,14 @@ impl MultiInputSystem {
     /// `M^-1 (rhs)` row by row into `out`, where `rhs(k)` is row `k`.
     fn solve_mass(&self, rhs: impl Fn(usize) -> f64, out: &mut [f64]) {
         let d = &*self.derived;
+        // Each row once: a row sums the roads' cosines (hundreds on an ISO
+        // road), so evaluating it inside the product cost n times as much.
+        let mut rows = [0.0; MAX_COORDINATES];
+        for (k, row) in rows[..d.n].iter_mut().enumerate() {
+            *row = rhs(k);
+        }
         for (i, o) in out.iter_mut().enumerate() {
-            *o = (0..d.n).map(|k| d.mass_inv[(i, k)] * rhs(k)).sum();
+            *o = (0..d.n).map(|k| d.mass_inv[(i, k)] * rows[k]).sum();
         }
     }
 
