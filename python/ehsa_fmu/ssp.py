@@ -8,8 +8,13 @@ force drives the car's ``F_strut_*`` (docs/model-notes.md, Sect. 11).
 
 ``write()`` makes ``target/cosim/FullCarEHSA.ssp``: ``SystemStructure.ssd``, the two FMUs under
 ``resources/`` and one parameter set per case, ``resources/<case>.ssv`` (its ParameterSet named
-after the case). Each component binds every case's file, the default case first: libcosim
-applies the first binding, Ecos the set named at its ``init``. A case's file names each parameter once, by its variable name, and the
+after the case). Each component binds every case's file, the default case first: Ecos applies
+the set named at its ``init``; libcosim's C API (which libcosimpy wraps) has no such choice: it
+applies each component's first binding of the archive's ``SystemStructure.ssd`` (its C++ loader
+keeps the other sets by name, but ``cosim_ssp_execution_create`` passes on only the default).
+So the archive also holds, at its root, one SSP variant per other case, ``<case>.ssd``: the
+same system with that case's binding first (``ssd(case)``), which libcosim loads by its path.
+A case's file names each parameter once, by its variable name, and the
 two component kinds share no parameter name, so binding the same file to every component sets
 each parameter on the components that have it (SSP skips names a component lacks, as libcosim
 does). Component-level bindings are what libcosim's SSP loader reads (it ignores system-level
@@ -18,7 +23,8 @@ ones and the binding ``prefix``).
 ``run_fmpy()`` is the project's master: it reads the archive (the .ssd, a case's .ssv, the FMUs)
 and runs libcosim's fixed-step Jacobi scheme with fmpy, or a second-order scheme that closes
 the algebraic loop and extrapolates the inputs; ``run_libcosim()`` runs the archive in
-libcosim's SSP loader, ``run_ecos()`` in Ecos's (ecospy), both the Jacobi scheme.
+libcosim's SSP loader (the case's variant), ``run_ecos()`` in Ecos's (ecospy), both the Jacobi
+scheme.
 """
 
 import os
@@ -169,6 +175,12 @@ def ssd(default_case=DEFAULT_CASE, t_end=2.0):
     return ET.tostring(root, encoding="unicode", xml_declaration=True)
 
 
+def variant(case):
+    """The archive member of a case's variant: an .ssd at the root (SSP's variants),
+    the system with that case bound first, for libcosim (`run_libcosim`)."""
+    return f"{case}.ssd"
+
+
 def write(path=SSP, default_case=DEFAULT_CASE):
     """Writes the archive (from the packaged FMUs of target/fmu); returns its path."""
     path = Path(path)
@@ -180,6 +192,9 @@ def write(path=SSP, default_case=DEFAULT_CASE):
             archive.write(paths.require_fmu(identifier), f"resources/{identifier}.fmu")
         for case in CASES:
             archive.writestr(f"resources/{case}.ssv", ssv(case))
+        for case in CASES:
+            if case != default_case:
+                archive.writestr(variant(case), ssd(case))
     os.replace(partial, path)
     return path
 
@@ -189,8 +204,13 @@ def write(path=SSP, default_case=DEFAULT_CASE):
 
 def read(directory):
     """An extracted archive's system: {component: (fmu path, [.ssv paths])} and the connections."""
-    directory = Path(directory)
-    root = ET.parse(directory / "SystemStructure.ssd").getroot()
+    return read_description(Path(directory) / "SystemStructure.ssd")
+
+
+def read_description(path):
+    """An .ssd's system (paths relative to its folder, the archive's root), as `read`."""
+    directory = Path(path).parent
+    root = ET.parse(path).getroot()
     system = root.find("ssd:System", NS)
     components = {}
     for component in system.find("ssd:Elements", NS).findall("ssd:Component", NS):
@@ -366,22 +386,70 @@ def _extrapolating(instances, links, step, t_end, signals):
 
 
 def run_libcosim(step, t_end, case=DEFAULT_CASE, ssp=SSP, signals=SIGNALS):
-    """Runs the archive in libcosim's SSP loader (the fixed-step algorithm at `step`); the
-    same record as run_fmpy. libcosim's C API applies each component's first binding, the
-    default case, only: another `case` is refused."""
-    if case != DEFAULT_CASE:
-        raise ValueError(f"libcosim runs the archive's default case {DEFAULT_CASE!r} only, not {case!r}")
+    """Runs the archive in libcosim's SSP loader (the fixed-step algorithm at `step`) with
+    the parameter set `case`; the same record as run_fmpy. libcosim applies each component's
+    first binding of the .ssd it loads, so this loads, from the extracted archive, the .ssd
+    whose components bind `case` first (SystemStructure.ssd for the default case, else the
+    case's variant)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        return _libcosim(_description_of(ssp, case, tmp), step, t_end, signals)
+
+
+def libcosim_values(case, variables, ssp=SSP):
+    """The values libcosim holds for `variables` ([(component, name)], Real or Integer)
+    after its initialization and one step with the parameter set `case` (the variant as in
+    run_libcosim): {(component, name): value}."""
+    with tempfile.TemporaryDirectory() as tmp:
+        execution, observer, refs = _libcosim_execution(_description_of(ssp, case, tmp), 1e-3)
+        execution.step(1)
+        values = {}
+        for (c, v), (index, ref, kind) in ((key, refs[key]) for key in variables):
+            read = observer.last_integer_values if kind == "integer" else observer.last_real_values
+            (values[(c, v)],) = read(index, [ref])
+        return values
+
+
+def _description_of(ssp, case, directory):
+    """Extracts the archive into `directory`; the path of its .ssd that binds `case` first."""
+    with zipfile.ZipFile(ssp) as archive:
+        archive.extractall(directory)
+    firsts = {}
+    for description in sorted(Path(directory).glob("*.ssd")):
+        components, _ = read_description(description)
+        firsts[description] = {_set_name(sources[0]) for _, sources in components.values() if sources}
+    chosen = [d for d, names in firsts.items() if names == {case}]
+    if not chosen:
+        bound = sorted(n for names in firsts.values() for n in names)
+        raise ValueError(f"{ssp} has no system description binding {case!r} first (only {bound})")
+    return str(chosen[0])
+
+
+def _libcosim_execution(description, step):
+    """A libcosim execution of an .ssd at `step`, its last-value observer, and
+    {(component, variable): (slave index, reference, "real" or "integer")}."""
+    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.ERROR)
     # libcosim's durations are integer nanoseconds.
-    execution = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * 1e9)))
+    execution = CosimExecution.from_ssp_file(description, step_size=int(round(step * 1e9)))
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer)
-    index = {c: execution.slave_index_from_instance_name(c) for c, _ in signals}
-    refs = {(c, v.name.decode()): v.reference for c, i in index.items() for v in execution.slave_variables(i)}
+    refs = {}
+    for name, index in ((info.name.decode(), info.index) for info in execution.slave_infos()):
+        for v in execution.slave_variables(index):
+            kind = "integer" if v.type == CosimVariableType.INTEGER.value else "real"
+            refs[(name, v.name.decode())] = (index, v.reference, kind)
+    return execution, observer, refs
+
+
+def _libcosim(description, step, t_end, signals):
+    execution, observer, variables = _libcosim_execution(description, step)
+    index = {key: i for key, (i, _, _) in variables.items()}
+    refs = {key: ref for key, (_, ref, _) in variables.items()}
+    index = {c: index[(c, v)] for c, v in signals}
     steps = int(round(t_end / step))
     record = {f"{c}.{v}": np.empty(steps + 1) for c, v in signals}
     record["time"] = np.arange(steps + 1) * step

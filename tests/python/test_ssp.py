@@ -37,6 +37,7 @@ def schema(name):
 def test_the_archive_holds_the_ssd_the_fmus_and_one_ssv_per_case(files):
     expected = {"SystemStructure.ssd", "resources/FullCarRide.fmu", "resources/BallScrewStrut.fmu"}
     expected |= {f"resources/{case}.ssv" for case in ssp.CASES}
+    expected |= {ssp.variant(case) for case in ssp.CASES if case != ssp.DEFAULT_CASE}
     assert set(files) == expected
     # The FMUs are the packaged ones, byte for byte.
     for identifier in ("FullCarRide", "BallScrewStrut"):
@@ -48,6 +49,29 @@ def test_the_ssd_is_valid_ssp_1_0(files):
     document = etree.fromstring(files["SystemStructure.ssd"])
     assert description.validate(document), description.error_log
     assert document.get("version") == "1.0"
+
+
+@pytest.mark.parametrize("case", sorted(set(ssp.CASES) - {ssp.DEFAULT_CASE}))
+def test_each_variant_is_valid_ssp_1_0_and_the_system_with_its_case_bound_first(files, case):
+    description = schema("SystemStructureDescription.xsd")
+    document = etree.fromstring(files[ssp.variant(case)])
+    assert description.validate(document), description.error_log
+    default = etree.fromstring(files["SystemStructure.ssd"])
+
+    def bindings(doc):
+        return [
+            [b.get("source") for b in c.iterfind(".//{*}ParameterBinding")] for c in doc.iterfind(".//{*}Component")
+        ]
+
+    # Every component binds the case's .ssv first, then the others, as in the default.
+    for mine, theirs in zip(bindings(document), bindings(default), strict=True):
+        assert mine[0] == f"resources/{case}.ssv"
+        assert sorted(mine) == sorted(theirs)
+    # Else the same system: without the bindings the two documents are equal.
+    for doc in (document, default):
+        for component in doc.iterfind(".//{*}Component"):
+            component.remove(component.find("{*}ParameterBindings"))
+    assert etree.tostring(document) == etree.tostring(default)
 
 
 @pytest.mark.parametrize("case", sorted(ssp.CASES))
@@ -105,6 +129,60 @@ def test_libcosim_and_the_fmpy_master_agree_to_rounding(libcosim_run, fmpy_run):
     for name, values in fmpy_run.items():
         scale = np.max(np.abs(values))
         assert np.max(np.abs(libcosim_run[name] - values)) <= 1e-12 * scale, name
+
+
+@pytest.mark.parametrize("case", sorted(ssp.CASES))
+def test_libcosim_applies_every_parameter_of_every_case(archive, case):
+    # Read back from libcosim after initialization: each component holds the case's value of
+    # each parameter it has (the .ssv's text is repr(float) or an int: exact).
+    values = ssp.CASES[case]
+    wanted = [
+        (name, p)
+        for name, identifier in ssp.COMPONENTS.items()
+        for p in values
+        if p in {v.name for v in fmpy.read_model_description(str(paths.fmu(identifier))).modelVariables}
+    ]
+    assert {p for _, p in wanted} == set(values)
+    held = ssp.libcosim_values(case, wanted)
+    for (component, p), value in held.items():
+        assert value == values[p], (component, p, value)
+
+
+# The cases that start with every output at 0 (a level road under the wheels at rest); on
+# the others (iso_c_50: the road's height at t = 0 is not 0) the start is not at rest.
+LEVEL_START = sorted(c for c, values in ssp.CASES.items() if values.get("road") in (0, 1, 2))
+
+
+@pytest.mark.parametrize("case", sorted(set(ssp.CASES) - {ssp.DEFAULT_CASE}))
+def test_libcosim_runs_every_case_as_the_fmpy_master_does(libcosim_run, archive, case):
+    # libcosim loads the case's variant; the fmpy master picks the case's set by name from
+    # SystemStructure.ssd. The same Jacobi scheme: from a level start equal to rounding,
+    # 1e-12 of each scale as above (measured: up to 5e-15). Where the outputs at t = 0 are
+    # not 0 (the ISO road's height at the start drives the tyres, the accelerations and,
+    # through the strut's inertance, F_strut), the two initialise the algebraic loop
+    # differently: libcosim iterates the transfer once per FMU (5 times) in Initialization
+    # Mode, the fmpy master transfers once in it and once after. That start differs by a
+    # step's coupling error, and so do the runs: measured 1.4e-2 of the heave's scale, 0.43
+    # of the strut force's (the force's first sample); asserted on the car's states within
+    # 5e-2 (Jacobi's coupling error at 1 ms is 3.7e-2).
+    libcosim = ssp.run_libcosim(1e-3, 0.4, case=case)
+    fmpy = ssp.run_fmpy(1e-3, 0.4, case=case)
+    level = case in LEVEL_START
+    for name, values in fmpy.items():
+        if not level and not name.startswith(f"{ssp.CAR}."):
+            continue
+        scale = np.max(np.abs(values))
+        assert np.max(np.abs(libcosim[name] - values)) <= (1e-12 if level else 5e-2) * scale, name
+    # And it is not the default case (which would agree with itself): the strokes differ.
+    strokes = [f"{ssp.CAR}.stroke_{c}" for c in ssp.CORNERS]
+    assert max(np.max(np.abs(libcosim[n] - libcosim_run[n])) for n in strokes) > 0.1 * max(
+        np.max(np.abs(libcosim_run[n])) for n in strokes
+    )
+
+
+def test_libcosim_refuses_a_case_the_archive_lacks(archive):
+    with pytest.raises(ValueError, match="no system description binding 'no_such_case'"):
+        ssp.run_libcosim(1e-3, 0.01, case="no_such_case")
 
 
 def test_ecos_runs_the_same_scheme_and_reads_after_the_transfer(fmpy_run):
