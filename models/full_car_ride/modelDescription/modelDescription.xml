@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCarRide" guid="{2c41111f-2fbc-951d-05c4-c3d22347f81c}" description="7-DOF ride model of a car (body heave, pitch, roll; four wheels on tyres) on a two-track road (flat, bump, sine or ISO 8608), driven by four strut forces; integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCarRide" guid="{17396e8b-0004-d537-1502-f6bf6835ee16}" description="7-DOF ride model of a car (body heave, pitch, roll; four wheels on tyres) on a two-track road (flat, bump, sine or ISO 8608), driven by four strut forces; integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCarRide" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCarRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -301,6 +301,48 @@
     </ScalarVariable>
     <ScalarVariable name="x_road" valueReference="83" description="Distance travelled by the front axle" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave_0" valueReference="84" description="Body heave at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_0" valueReference="85" description="Body pitch at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_0" valueReference="86" description="Body roll at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_hub_fl_0" valueReference="87" description="Hub displacement, front left, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_hub_fr_0" valueReference="88" description="Hub displacement, front right, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_hub_rl_0" valueReference="89" description="Hub displacement, rear left, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_hub_rr_0" valueReference="90" description="Hub displacement, rear right, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave_rate_0" valueReference="91" description="Rate of the heave at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pitch_rate_0" valueReference="92" description="Rate of the pitch at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="roll_rate_0" valueReference="93" description="Rate of the roll at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_hub_fl_0" valueReference="94" description="Hub velocity, front left, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_hub_fr_0" valueReference="95" description="Hub velocity, front right, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_hub_rl_0" valueReference="96" description="Hub velocity, rear left, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_hub_rr_0" valueReference="97" description="Hub velocity, rear right, at the start time, from static equilibrium (0: the car starts at rest in equilibrium)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -40,6 +40,8 @@ pub enum Tag {
     RoadHeight(usize),
     Tyre(usize),
     Distance,
+    /// The start value of entry `k` of `[q, q']` (a parameter).
+    Initial(usize),
 }
 use Tag::*;
 
@@ -73,6 +75,31 @@ macro_rules! tyre {
                 q.parameters_changed();
             },
         }
+    };
+}
+
+/// The start value of entry `k` of the state `[q, q']`: it moves the state
+/// at the start time only (the matrices do not depend on it, so no rebuild).
+macro_rules! initial {
+    ($name:literal, $unit:literal, $k:literal, $what:literal) => {
+        Variable::parameter(
+            $name,
+            $unit,
+            0.0,
+            Finite,
+            Field {
+                get: |q| q.settings.initial[$k],
+                set: |q, x| {
+                    q.settings.initial[$k] = x;
+                    q.start(q.start_time);
+                },
+            },
+            Initial($k),
+            concat!(
+                $what,
+                " at the start time, from static equilibrium (0: the car starts at rest in equilibrium)"
+            ),
+        )
     };
 }
 
@@ -111,7 +138,7 @@ const ALL: &[&str] = &[
     "F_strut_rr",
 ];
 
-pub static VARIABLES: [Row<FullCarRide>; 84] = {
+pub static VARIABLES: [Row<FullCarRide>; 98] = {
     let d = Settings::DEFAULT;
     [
         Variable::parameter(
@@ -914,6 +941,20 @@ pub static VARIABLES: [Row<FullCarRide>; 84] = {
             &[],
             "Distance travelled by the front axle",
         ),
+        initial!("heave_0", "m", 0, "Body heave"),
+        initial!("pitch_0", "rad", 1, "Body pitch"),
+        initial!("roll_0", "rad", 2, "Body roll"),
+        initial!("y_hub_fl_0", "m", 3, "Hub displacement, front left,"),
+        initial!("y_hub_fr_0", "m", 4, "Hub displacement, front right,"),
+        initial!("y_hub_rl_0", "m", 5, "Hub displacement, rear left,"),
+        initial!("y_hub_rr_0", "m", 6, "Hub displacement, rear right,"),
+        initial!("heave_rate_0", "m/s", 7, "Rate of the heave"),
+        initial!("pitch_rate_0", "rad/s", 8, "Rate of the pitch"),
+        initial!("roll_rate_0", "rad/s", 9, "Rate of the roll"),
+        initial!("v_hub_fl_0", "m/s", 10, "Hub velocity, front left,"),
+        initial!("v_hub_fr_0", "m/s", 11, "Hub velocity, front right,"),
+        initial!("v_hub_rl_0", "m/s", 12, "Hub velocity, rear left,"),
+        initial!("v_hub_rr_0", "m/s", 13, "Hub velocity, rear right,"),
     ]
 };
 
@@ -936,6 +977,8 @@ pub struct Settings {
     iso_n_min: f64,
     iso_n_max: f64,
     iso_count: i32,
+    /// The state `[q, q']` at the start time (the `*_0` parameters).
+    initial: [f64; 2 * DOF],
 }
 
 impl Settings {
@@ -974,6 +1017,7 @@ impl Settings {
         iso_n_min: 0.011,
         iso_n_max: 2.83,
         iso_count: 500,
+        initial: [0.0; 2 * DOF],
     };
 
     fn sides(&self) -> Sides {
@@ -1113,7 +1157,7 @@ impl FullCarRide {
                 _ => self.settings.speed,
             },
             Force(i) => self.force[i],
-            Other => 0.0,
+            Other | Initial(_) => 0.0,
         }
     }
 
@@ -1158,7 +1202,7 @@ impl FullCarRide {
                 let w = self.settings.car.wheel(i);
                 -w.k_t * dx[3 + i] - w.c_t * dx[DOF + 3 + i]
             }
-            Force(_) | RoadHeight(_) | Distance | Other => 0.0,
+            Force(_) | RoadHeight(_) | Distance | Other | Initial(_) => 0.0,
         }
     }
 
@@ -1173,6 +1217,13 @@ impl FullCarRide {
             match table[known as usize].tag {
                 Force(i) => df[i] += s,
                 Coordinate(k, o @ (0 | 1)) => dx[k + DOF * o as usize] += s,
+                // Before the first step the state is the start value; after
+                // it a start value no longer acts (fixed: it cannot be set).
+                Initial(k) => {
+                    if self.time == self.start_time {
+                        dx[k] += s;
+                    }
+                }
                 _ => parameters = true,
             }
         }
@@ -1251,7 +1302,7 @@ impl Model for FullCarRide {
         for (&vr, value) in vrs.iter().zip(out) {
             let row = &table[vr as usize];
             *value = match row.tag {
-                Other | Force(_) => row.value(self),
+                Other | Force(_) | Initial(_) => row.value(self),
                 tag => self.output_from(tag, 0, &snap),
             };
         }
@@ -1269,7 +1320,7 @@ impl Model for FullCarRide {
     fn start(&mut self, start_time: f64) {
         self.start_time = start_time;
         self.time = start_time;
-        self.x = [0.0; 2 * DOF];
+        self.x = self.settings.initial;
     }
 
     fn time(&self) -> f64 {
@@ -1303,6 +1354,7 @@ impl Model for FullCarRide {
             .iter()
             .chain(&self.force)
             .chain(&self.force_rate)
+            .chain(&self.settings.initial)
             .chain([&self.time, &self.start_time])
             .all(|x| x.is_finite());
         if !finite || self.time < self.start_time {
@@ -1360,6 +1412,16 @@ the coherency of the tracks is <code>rho(n) = exp(-coherence_decay n track_front
 <code>tracks = 1</code> (0 gives identical tracks), or 0 with <code>tracks = 0</code> (independent).</li>
 <li>The rear wheels see the front wheels' road <code>(a + b) / speed</code> later.</li>
 </ul>
+<h3>Start</h3>
+<p>The coordinates are measured from static equilibrium under gravity (the static loads are in
+neither the states nor the forces), so the default start, every state 0, is the car at rest in
+equilibrium on a level road. Any other start is given by the fixed parameters <code>heave_0</code>,
+<code>pitch_0</code>, <code>roll_0</code>, <code>y_hub_*_0</code> and their rates
+<code>heave_rate_0</code>, <code>pitch_rate_0</code>, <code>roll_rate_0</code>, <code>v_hub_*_0</code>:
+the state at the start time (<code>fmi2SetupExperiment</code>'s), in Co-Simulation and Model
+Exchange alike (<code>fmi2GetContinuousStates</code> returns it after initialization). The states
+themselves are outputs with <code>initial="calculated"</code>, which an importer cannot set; their
+start follows from these parameters.</p>
 <h3>Integration</h3>
 <p>Exact, as QuarterCarRoad: the response is the sum of each road cosine's particular solution and a
 homogeneous part carried by the matrix exponential of the system augmented with the four strut

@@ -294,3 +294,110 @@ fn output_derivatives_are_the_time_derivatives_of_the_outputs() {
         );
     }
 }
+
+/// The 14 start-value parameters, in the order of the state `[q, q']`.
+const START_VALUES: [&str; 14] = [
+    "heave_0",
+    "pitch_0",
+    "roll_0",
+    "y_hub_fl_0",
+    "y_hub_fr_0",
+    "y_hub_rl_0",
+    "y_hub_rr_0",
+    "heave_rate_0",
+    "pitch_rate_0",
+    "roll_rate_0",
+    "v_hub_fl_0",
+    "v_hub_fr_0",
+    "v_hub_rl_0",
+    "v_hub_rr_0",
+];
+
+/// The state each start value sets.
+fn state_of(start_value: &str) -> &str {
+    start_value.strip_suffix("_0").unwrap()
+}
+
+#[test]
+fn the_start_values_are_the_state_in_initialization_mode_and_model_exchange() {
+    // Distinct values per state, so that a start value on the wrong state shows.
+    let values: Vec<f64> = (0..14)
+        .map(|k| 1e-3 * (k as f64 + 1.0) * if k % 2 == 0 { 1.0 } else { -1.0 })
+        .collect();
+    let guid = fmu_framework::xml::guid::<FullCarRide>().unwrap();
+    let mut fmu = Instance::<FullCarRide>::new(
+        "car",
+        guid,
+        Interface::ModelExchange,
+        Box::new(|_, _, m| panic!("{m}")),
+        false,
+    );
+    fmu.setup_experiment(0.5, None).unwrap();
+    fmu.run(Call::EnterInitializationMode, |f| f.enter_initialization_mode())
+        .unwrap();
+    // Set in Initialization Mode (fixed parameters may be), read back as the states.
+    let vrs: Vec<u32> = START_VALUES.iter().map(|n| vr(n)).collect();
+    fmu.set_real(&vrs, &values).unwrap();
+    for (name, &value) in START_VALUES.iter().zip(&values) {
+        assert_eq!(get(&mut fmu, state_of(name)), value, "{name}");
+    }
+    // The stroke follows: corner minus hub, front left.
+    let (a, t) = (get(&mut fmu, "a"), get(&mut fmu, "track_front"));
+    let stroke = values[0] + a * values[1] + t / 2.0 * values[2] - values[3];
+    assert!((get(&mut fmu, "stroke_fl") - stroke).abs() < 1e-15);
+    fmu.run(Call::ExitInitializationMode, |f| f.exit_initialization_mode())
+        .unwrap();
+    let mut x = vec![0.0; fmu.number_of_states()];
+    fmu.get_continuous_states(&mut x).unwrap();
+    // The continuous states in the description's order (coordinates, then rates).
+    let mut states: Vec<(u32, f64)> = START_VALUES
+        .iter()
+        .zip(&values)
+        .map(|(n, &v)| (vr(state_of(n)), v))
+        .collect();
+    states.sort_by_key(|&(vr, _)| vr);
+    assert_eq!(x, states.iter().map(|&(_, v)| v).collect::<Vec<_>>());
+    // fmi2Reset: back at rest.
+    fmu.reset().unwrap();
+    assert_eq!(get(&mut fmu, "pitch"), 0.0);
+}
+
+#[test]
+fn a_run_started_from_the_state_of_another_continues_it() {
+    // Over the one-sided bump (heave, pitch, roll and all four hubs move):
+    // stop at 0.31 s, start a second instance at 0.31 s with that state as its
+    // start values, and step both to 1 s. The roads are functions of absolute
+    // time, so the two runs are the same exact steps from the same state.
+    let mut first = ready(&[], &[]);
+    first.do_step(0.0, 0.31).unwrap();
+    let state: Vec<f64> = START_VALUES.iter().map(|n| get(&mut first, state_of(n))).collect();
+    assert!(state.iter().all(|x| x.abs() > 1e-6), "{state:?}");
+    let guid = fmu_framework::xml::guid::<FullCarRide>().unwrap();
+    let mut second = Instance::<FullCarRide>::new(
+        "car",
+        guid,
+        Interface::CoSimulation,
+        Box::new(|_, _, m| panic!("{m}")),
+        false,
+    );
+    second.setup_experiment(0.31, None).unwrap();
+    let vrs: Vec<u32> = START_VALUES.iter().map(|n| vr(n)).collect();
+    second.set_real(&vrs, &state).unwrap();
+    second
+        .run(Call::EnterInitializationMode, |f| f.enter_initialization_mode())
+        .unwrap();
+    second
+        .run(Call::ExitInitializationMode, |f| f.exit_initialization_mode())
+        .unwrap();
+    for i in 0..69 {
+        let t = 0.31 + i as f64 * 0.01;
+        first.do_step(t, 0.01).unwrap();
+        second.do_step(t, 0.01).unwrap();
+        for name in START_VALUES.map(state_of).iter().chain(&["stroke_rl", "a_body_fr"]) {
+            let (x, y) = (get(&mut first, name), get(&mut second, name));
+            // The same operations on the same numbers: equal but for the
+            // rounding of the start time's sum (1e-12 of a 1e-2 response).
+            assert!((x - y).abs() <= 1e-12 * x.abs().max(1e-2), "{name} at {t}: {x} vs {y}");
+        }
+    }
+}
