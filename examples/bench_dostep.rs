@@ -12,6 +12,13 @@
 //! fmi2GetFMUstate + fmi2SetFMUstate, serialization + deserialization of a
 //! state, fmi2Instantiate + fmi2FreeInstance, and one Model Exchange
 //! right-hand side (fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives).
+//!
+//! Then, without an argument, the same way the vehicle FMUs (each packaged
+//! binary from target/fmu/<Model>.fmu, else target/release): fmi2DoStep at
+//! 1 ms of FullCarRide (on its default one-sided bump and on an ISO 8608
+//! road of 500 cosines per track) and its Model Exchange right-hand side
+//! (14 states), of SkyhookController and of BallScrewStrut (inputs held).
+//! Measured, not asserted.
 
 use libc::{c_char, c_int, c_uint, c_void, size_t};
 use std::ffi::{CStr, CString};
@@ -73,6 +80,8 @@ struct Api {
     exit_initialization_mode: unsafe extern "C" fn(Component) -> Status,
     reset: unsafe extern "C" fn(Component) -> Status,
     get_real: unsafe extern "C" fn(Component, *const c_uint, size_t, *mut f64) -> Status,
+    set_real: unsafe extern "C" fn(Component, *const c_uint, size_t, *const f64) -> Status,
+    set_integer: unsafe extern "C" fn(Component, *const c_uint, size_t, *const c_int) -> Status,
     do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> Status,
     get_fmu_state: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
     set_fmu_state: unsafe extern "C" fn(Component, FmuState) -> Status,
@@ -127,6 +136,8 @@ impl Api {
                 exit_initialization_mode: symbol(handle, "fmi2ExitInitializationMode"),
                 reset: symbol(handle, "fmi2Reset"),
                 get_real: symbol(handle, "fmi2GetReal"),
+                set_real: symbol(handle, "fmi2SetReal"),
+                set_integer: symbol(handle, "fmi2SetInteger"),
                 do_step: symbol(handle, "fmi2DoStep"),
                 get_fmu_state: symbol(handle, "fmi2GetFMUstate"),
                 set_fmu_state: symbol(handle, "fmi2SetFMUstate"),
@@ -216,6 +227,30 @@ impl<'a> Fmu<'a> {
     }
 }
 
+impl Fmu<'_> {
+    fn set_real(&self, vr: u32, value: f64) {
+        check(unsafe { (self.api.set_real)(self.c, &vr, 1, &value) }, "fmi2SetReal");
+    }
+
+    fn set_integer(&self, vr: u32, value: c_int) {
+        check(
+            unsafe { (self.api.set_integer)(self.c, &vr, 1, &value) },
+            "fmi2SetInteger",
+        );
+    }
+
+    /// `initialize` with parameters and inputs set after instantiation.
+    fn initialize_with(&self, description: &Description, reals: &[(&str, f64)], integers: &[(&str, c_int)]) {
+        for &(name, value) in reals {
+            self.set_real(description.vr(name), value);
+        }
+        for &(name, value) in integers {
+            self.set_integer(description.vr(name), value);
+        }
+        self.initialize();
+    }
+}
+
 impl Drop for Fmu<'_> {
     fn drop(&mut self) {
         unsafe { (self.api.free_instance)(self.c) }
@@ -274,6 +309,170 @@ fn library() -> (PathBuf, String, Option<PathBuf>) {
     (built, "the release build packaged by `cargo fmu`".into(), None)
 }
 
+/// The packaged binary of `identifier` (extracted from target/fmu by
+/// `unzip` into `dir`), else the release build `lib<crate>.so`.
+fn packaged(identifier: &str, crate_name: &str, dir: &Path) -> PathBuf {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let fmu = target.join(format!("fmu/{identifier}.fmu"));
+    let member = format!("binaries/linux64/{identifier}.so");
+    let unzipped = Command::new("unzip")
+        .arg("-qo")
+        .arg(&fmu)
+        .arg(&member)
+        .arg("-d")
+        .arg(dir)
+        .status();
+    if matches!(unzipped, Ok(s) if s.success()) && dir.join(&member).is_file() {
+        return dir.join(member);
+    }
+    let built = target.join(format!("release/lib{crate_name}.so"));
+    assert!(
+        built.is_file(),
+        "neither {} nor {} exists; run `cargo fmu` first",
+        fmu.display(),
+        built.display()
+    );
+    built
+}
+
+/// A committed model description: its GUID and value references by name.
+struct Description {
+    xml: String,
+    guid: CString,
+}
+
+impl Description {
+    fn of(relative: &str) -> Self {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
+        let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+        let guid = CString::new(attribute(&xml, " guid=\"")).expect("GUID");
+        Description { xml, guid }
+    }
+
+    fn vr(&self, name: &str) -> u32 {
+        let key = format!("name=\"{name}\"");
+        let at = self.xml.find(&key).unwrap_or_else(|| panic!("no variable {name}"));
+        attribute(&self.xml[at..], "valueReference=\"")
+            .parse()
+            .expect("valueReference")
+    }
+}
+
+/// The text between `key` (ending in a quote) and the next quote.
+fn attribute(text: &str, key: &str) -> String {
+    let start = text.find(key).unwrap_or_else(|| panic!("no {key}")) + key.len();
+    text[start..start + text[start..].find('"').expect("closing quote")].to_owned()
+}
+
+/// Batches of the vehicle rows: the full car's exact step costs microseconds,
+/// not tens of nanoseconds, so fewer and shorter batches than above.
+const VEHICLE_REPETITIONS: usize = 9;
+const VEHICLE_BATCH: usize = 2_000;
+
+/// fmi2DoStep at 1 ms in a long run, best and median ns per step.
+fn time_steps(fmu: &Fmu) -> (f64, f64) {
+    let mut done = 0;
+    time_per_op(VEHICLE_REPETITIONS, VEHICLE_BATCH, || {
+        fmu.run(done, done + VEHICLE_BATCH);
+        done += VEHICLE_BATCH;
+    })
+}
+
+/// One Model Exchange right-hand side of an initialized ME instance with
+/// `N` states, as in the BallScrewEHSA row (forward Euler keeps them moving).
+fn time_rhs<const N: usize>(api: &Api, me: &Fmu) -> (f64, f64) {
+    let mut info = EventInfo::default();
+    unsafe {
+        check((api.new_discrete_states)(me.c, &mut info), "fmi2NewDiscreteStates");
+        check((api.enter_continuous_time_mode)(me.c), "fmi2EnterContinuousTimeMode");
+    }
+    let (mut x, mut dx, mut t) = ([0.0; N], [0.0; N], 0.0);
+    check(
+        unsafe { (api.get_continuous_states)(me.c, x.as_mut_ptr(), N) },
+        "fmi2GetContinuousStates",
+    );
+    let timing = time_per_op(VEHICLE_REPETITIONS, VEHICLE_BATCH, || {
+        for _ in 0..VEHICLE_BATCH {
+            unsafe {
+                check((api.set_time)(me.c, t), "fmi2SetTime");
+                check(
+                    (api.set_continuous_states)(me.c, x.as_ptr(), N),
+                    "fmi2SetContinuousStates",
+                );
+                check((api.get_derivatives)(me.c, dx.as_mut_ptr(), N), "fmi2GetDerivatives");
+            }
+            for (x, d) in x.iter_mut().zip(&dx) {
+                *x += 1e-5 * d;
+            }
+            t += 1e-5;
+        }
+    });
+    black_box(x);
+    timing
+}
+
+/// The vehicle FMUs' rows: FullCarRide, SkyhookController, BallScrewStrut.
+fn vehicle_rows(callbacks: &Callbacks) -> Vec<(String, f64, f64)> {
+    let dir = std::env::temp_dir().join(format!("bench_dostep-vehicle-{}", std::process::id()));
+    let load = |identifier: &str, crate_name: &str| {
+        let path = packaged(identifier, crate_name, &dir);
+        println!("library: {}", path.display());
+        Api::load(&path)
+    };
+    let mut rows = Vec::new();
+
+    let car = load("FullCarRide", "full_car_ride");
+    let car_md = Description::of("models/full_car_ride/modelDescription/modelDescription.xml");
+    // Strut forces held (as a master holds its inputs), all four different.
+    let forces = [
+        ("F_strut_fl", 300.0),
+        ("F_strut_fr", -200.0),
+        ("F_strut_rl", 100.0),
+        ("F_strut_rr", 50.0),
+    ];
+    // ISO 8608 class C, coherent tracks, 50 km/h: the SSP's iso_c_50 case.
+    let iso = [("road", 3), ("road_class", 2), ("tracks", 1)];
+    for (road, integers) in [("one-sided bump", &[][..]), ("ISO 8608, 500 cosines/track", &iso[..])] {
+        let fmu = Fmu::new(&car, &car_md.guid, callbacks);
+        fmu.initialize_with(&car_md, &forces, integers);
+        let (best, median) = time_steps(&fmu);
+        rows.push((format!("FullCarRide fmi2DoStep, 1 ms, {road}"), best, median));
+        let me = Fmu::of_type(&car, &car_md.guid, callbacks, MODEL_EXCHANGE);
+        me.initialize_with(&car_md, &forces, integers);
+        let (best, median) = time_rhs::<14>(&car, &me);
+        rows.push((format!("FullCarRide ME right-hand side, {road}"), best, median));
+    }
+
+    let skyhook = load("SkyhookController", "skyhook_controller");
+    let skyhook_md = Description::of("models/skyhook_controller/modelDescription/modelDescription.xml");
+    let fmu = Fmu::new(&skyhook, &skyhook_md.guid, callbacks);
+    fmu.initialize_with(&skyhook_md, &[("v_body", 0.2), ("v_stroke", 0.3)], &[]);
+    let (best, median) = time_steps(&fmu);
+    rows.push(("SkyhookController fmi2DoStep, 1 ms".to_owned(), best, median));
+
+    let strut = load("BallScrewStrut", "ballscrew_strut");
+    let strut_md = Description::of("models/ballscrew_strut/modelDescription/modelDescription.xml");
+    let fmu = Fmu::new(&strut, &strut_md.guid, callbacks);
+    let motion = [
+        ("x_top", 0.01),
+        ("v_top", 0.1),
+        ("a_top", 1.0),
+        ("x_bottom", -0.01),
+        ("v_bottom", -0.2),
+        ("a_bottom", 3.0),
+    ];
+    fmu.initialize_with(&strut_md, &motion, &[]);
+    let (best, median) = time_steps(&fmu);
+    rows.push(("BallScrewStrut fmi2DoStep, 1 ms".to_owned(), best, median));
+    drop(fmu);
+    // Loaded: the mappings outlive the files.
+    let _ = std::fs::remove_dir_all(&dir);
+    rows
+}
+
 /// The GUID and the value reference of P_avg from the committed model description.
 fn guid_and_p_avg() -> (CString, u32) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
@@ -293,6 +492,8 @@ fn guid_and_p_avg() -> (CString, u32) {
 
 fn main() {
     let (path, origin, extracted) = library();
+    // The vehicle FMUs too, unless a library was given.
+    let with_vehicle = std::env::args_os().nth(1).is_none();
     let api = Api::load(&path);
     if let Some(dir) = extracted {
         // Loaded: the mapping outlives the file.
@@ -430,6 +631,11 @@ fn main() {
     black_box(x);
     drop(me);
 
+    let vehicle = if with_vehicle {
+        vehicle_rows(&callbacks)
+    } else {
+        Vec::new()
+    };
     let rows = [
         (
             "fmi2DoStep, 1 ms step (steady state)".to_owned(),
@@ -463,6 +669,7 @@ fn main() {
             rhs_median,
         ),
     ];
+    let rows: Vec<_> = rows.into_iter().chain(vehicle).collect();
     let duration = |ns: f64| {
         if ns < 1e4 {
             format!("{ns:.1} ns")

@@ -345,6 +345,13 @@ fn the_start_values_are_the_state_in_initialization_mode_and_model_exchange() {
     let (a, t) = (get(&mut fmu, "a"), get(&mut fmu, "track_front"));
     let stroke = values[0] + a * values[1] + t / 2.0 * values[2] - values[3];
     assert!((get(&mut fmu, "stroke_fl") - stroke).abs() < 1e-15);
+    // The states' derivatives in a start value (Initialization Mode: parameters are knowns).
+    let unknowns = [vr("pitch"), vr("heave"), vr("stroke_fl"), vr("v_stroke_rr")];
+    let mut d = [f64::NAN; 4];
+    fmu.directional_derivative(&unknowns, &[vr("pitch_0")], &[1.0], &mut d)
+        .unwrap();
+    assert_eq!(d[..3], [1.0, 0.0, a]);
+    assert_eq!(d[3], 0.0);
     fmu.run(Call::ExitInitializationMode, |f| f.exit_initialization_mode())
         .unwrap();
     let mut x = vec![0.0; fmu.number_of_states()];
