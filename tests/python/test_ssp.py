@@ -157,14 +157,15 @@ LEVEL_START = sorted(c for c, values in ssp.CASES.items() if values.get("road") 
 def test_libcosim_runs_every_case_as_the_fmpy_master_does(libcosim_run, archive, case):
     # libcosim loads the case's variant; the fmpy master picks the case's set by name from
     # SystemStructure.ssd. The same Jacobi scheme: from a level start equal to rounding,
-    # 1e-12 of each scale as above (measured: up to 5e-15). Where the outputs at t = 0 are
+    # 1e-12 of each scale as above (measured: up to 5.7e-15). Where the outputs at t = 0 are
     # not 0 (the ISO road's height at the start drives the tyres, the accelerations and,
     # through the strut's inertance, F_strut), the two initialise the algebraic loop
     # differently: libcosim iterates the transfer once per FMU (5 times) in Initialization
     # Mode, the fmpy master transfers once in it and once after. That start differs by a
-    # step's coupling error, and so do the runs: measured 1.4e-2 of the heave's scale, 0.43
-    # of the strut force's (the force's first sample); asserted on the car's states within
-    # 5e-2 (Jacobi's coupling error at 1 ms is 3.7e-2).
+    # step's coupling error, and so do the runs: measured 1.4e-2 of the scale of the car's
+    # signals, up to 0.97 of the struts' (their outputs follow the inputs, the first samples
+    # differ most); asserted on the car's within 5e-2 (Jacobi's coupling error at 1 ms is
+    # 3.7e-2), the struts' not compared.
     libcosim = ssp.run_libcosim(1e-3, 0.4, case=case)
     fmpy = ssp.run_fmpy(1e-3, 0.4, case=case)
     level = case in LEVEL_START
