@@ -230,7 +230,7 @@ struct Coefficients {
 }
 
 /// The extended BS-EHSA with its state, integrated regime by regime.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct ExtendedHarvester {
     pub params: Params,
     pub ext: Extensions,
@@ -248,17 +248,155 @@ pub struct ExtendedHarvester {
     pub energies: Energies,
     /// Regime switches since the start.
     pub switches: u64,
+    /// Derived data, rebuilt on demand: never serialized, and copied in
+    /// place (no allocation) when an FMU state is taken or restored.
     #[serde(skip)]
-    cache: Vec<((Regime, u64, u64), Piece)>,
+    cache: PieceCache,
+}
+
+impl Clone for ExtendedHarvester {
+    fn clone(&self) -> Self {
+        let mut to = Self::new(self.params, self.ext, self.r_load, self.time);
+        to.clone_from(self);
+        to
+    }
+
+    /// In place, the cache's filled slots only: what an FMU state update
+    /// does each time, with no allocation and no copy of empty storage.
+    fn clone_from(&mut self, source: &Self) {
+        let Self {
+            params,
+            ext,
+            r_load,
+            v_base,
+            a_base,
+            time,
+            z,
+            v,
+            current,
+            regime,
+            energies,
+            switches,
+            cache,
+        } = source;
+        (self.params, self.ext, self.r_load, self.v_base, self.a_base) = (*params, *ext, *r_load, *v_base, *a_base);
+        (self.time, self.z, self.v, self.current) = (*time, *z, *v, *current);
+        (self.regime, self.energies, self.switches) = (*regime, *energies, *switches);
+        self.cache.clone_from(cache);
+    }
 }
 
 /// One piece of a regime: its exponential and Gram matrices.
-#[derive(Clone, Debug)]
+#[derive(Clone, Copy, Debug)]
 struct Piece {
     phi: Mat,
     g_v: Mat,
     g_i: Mat,
     g_in: Mat,
+}
+
+impl Piece {
+    fn zero() -> Self {
+        Self {
+            phi: Mat::zeros(),
+            g_v: Mat::zeros(),
+            g_i: Mat::zeros(),
+            g_in: Mat::zeros(),
+        }
+    }
+}
+
+/// A piece's key: its regime, its length and the load it was made for.
+type Key = (Regime, u64, u64);
+
+/// How many recurring pieces are kept: a step length and a scan length for
+/// each regime a run visits (a dozen with every extension on).
+const CACHE_CAPACITY: usize = 24;
+
+/// The recurring pieces, in fixed storage, so that a step allocates nothing:
+/// replaced round-robin once full.
+#[derive(Debug)]
+struct PieceCache {
+    keys: [Option<Key>; CACHE_CAPACITY],
+    pieces: [Piece; CACHE_CAPACITY],
+    next: usize,
+}
+
+impl Default for PieceCache {
+    fn default() -> Self {
+        Self {
+            keys: [None; CACHE_CAPACITY],
+            pieces: [Piece::zero(); CACHE_CAPACITY],
+            next: 0,
+        }
+    }
+}
+
+impl Clone for PieceCache {
+    fn clone(&self) -> Self {
+        let mut c = Self::default();
+        c.clone_from(self);
+        c
+    }
+
+    /// Copies the filled slots only.
+    fn clone_from(&mut self, source: &Self) {
+        self.keys = source.keys;
+        self.next = source.next;
+        for (k, (to, from)) in source.keys.iter().zip(self.pieces.iter_mut().zip(&source.pieces)) {
+            if k.is_some() {
+                *to = *from;
+            }
+        }
+    }
+}
+
+impl PieceCache {
+    fn find(&self, key: &Key) -> Option<usize> {
+        self.keys.iter().position(|k| k.as_ref() == Some(key))
+    }
+
+    /// The slot `piece` is stored in under `key`.
+    fn insert(&mut self, key: Key, piece: Piece) -> usize {
+        let slot = self.next;
+        self.keys[slot] = Some(key);
+        self.pieces[slot] = piece;
+        self.next = (slot + 1) % CACHE_CAPACITY;
+        slot
+    }
+}
+
+/// The most exits a regime has: two each for sticking (break away either
+/// way), the stops (hit either side, or leave and clip) and the bridge.
+const MAX_EXITS: usize = 6;
+
+/// A regime's exits with their rows, in fixed storage.
+#[derive(Clone, Copy, Debug)]
+struct Exits {
+    rows: [(Exit, Row); MAX_EXITS],
+    len: usize,
+}
+
+impl Exits {
+    fn new() -> Self {
+        Self {
+            rows: [(Exit::Halt, Row::zeros()); MAX_EXITS],
+            len: 0,
+        }
+    }
+
+    fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    fn push(&mut self, exit: (Exit, Row)) {
+        self.rows[self.len] = exit;
+        self.len += 1;
+    }
+
+    fn iter(&self) -> std::slice::Iter<'_, (Exit, Row)> {
+        self.rows[..self.len].iter()
+    }
 }
 
 /// A boundary of a regime: leave when `g . xi > 0`.
@@ -301,7 +439,7 @@ impl ExtendedHarvester {
             },
             energies: Energies::default(),
             switches: 0,
-            cache: Vec::new(),
+            cache: PieceCache::default(),
         };
         h.regime = h.classify(&h.xi());
         h
@@ -425,7 +563,7 @@ impl ExtendedHarvester {
     }
 
     /// Every exit of `regime` with its row `g` (leave when `g . xi > 0`).
-    fn exit_rows(&self, c: &Coefficients, regime: Regime, out: &mut Vec<(Exit, Row)>) {
+    fn exit_rows(&self, c: &Coefficients, regime: Regime, out: &mut Exits) {
         out.clear();
         if self.ext.f_s > 0.0 {
             if regime.slide == 0 {
@@ -633,19 +771,21 @@ impl ExtendedHarvester {
         ]
     }
 
-    /// `integral v^2`, `integral I^2` (the state's; with an inductance) and
-    /// the base's work over `tau` from `xi`.
-    fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> [f64; 3] {
-        self.forms(c, regime)
-            .map(|q| (xi.transpose() * van_loan(m, &q, tau).1 * xi)[0])
+    /// `exp(M tau)` and `integral v^2`, `integral I^2` (the state's; with an
+    /// inductance) and the base's work over `tau` from `xi`, with one Van
+    /// Loan exponential: the moments `W = integral xi xi^T` of the
+    /// trajectory, whose trace against each form is its integral.
+    fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> (Mat, [f64; 3]) {
+        let (phi_t, w) = van_loan(&m.transpose(), &(xi * xi.transpose()), tau);
+        let integrals = self.forms(c, regime).map(|q| q.component_mul(&w).sum());
+        (phi_t.transpose(), integrals)
     }
 
-    /// `exp(M tau)` and the Gram matrices of the forms in `regime`, from the
-    /// cache for the recurring lengths (the step and the scan).
-    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64, recurring: bool) -> Piece {
+    /// The cache slot of the piece of `regime` of length `tau`, made if new.
+    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64) -> usize {
         let key = (regime, tau.to_bits(), self.r_load.to_bits());
-        if let Some((_, p)) = self.cache.iter().find(|(k, _)| *k == key) {
-            return p.clone();
+        if let Some(slot) = self.cache.find(&key) {
+            return slot;
         }
         let [q_v, q_i, q_in] = self.forms(c, regime);
         let (phi, g_v) = van_loan(m, &q_v, tau);
@@ -655,16 +795,7 @@ impl ExtendedHarvester {
             Mat::zeros()
         };
         let (_, g_in) = van_loan(m, &q_in, tau);
-        let p = Piece { phi, g_v, g_i, g_in };
-        if !recurring {
-            // The rest of a step after a switch: not seen again.
-            return p;
-        }
-        if self.cache.len() >= 32 {
-            self.cache.remove(0);
-        }
-        self.cache.push((key, p.clone()));
-        p
+        self.cache.insert(key, Piece { phi, g_v, g_i, g_in })
     }
 
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
@@ -672,7 +803,7 @@ impl ExtendedHarvester {
     pub fn step(&mut self, h: f64) {
         let c = self.coefficients();
         let mut xi = self.xi();
-        let mut rows = Vec::with_capacity(6);
+        let mut rows = Exits::new();
         let mut remaining = h;
         let mut switched = false;
         // Bounded by the pieces of a step: a scan length or a switch each.
@@ -682,13 +813,19 @@ impl ExtendedHarvester {
             self.exit_rows(&c, regime, &mut rows);
             let scan = scan_length(&m);
             let length = remaining.min(scan);
-            // Before a switch the lengths recur step after step; after one, not.
-            let piece = self.piece(&c, &m, regime, length, length == scan || !switched);
-            let end = piece.phi * xi;
-            let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
-            if !outside(&end) {
+            // Before a switch the lengths recur step after step; after one,
+            // not: the rest of such a step is taken with its moments.
+            let (end, integrals) = if length == scan || !switched {
+                let piece = &self.cache.pieces[self.piece(&c, &m, regime, length)];
                 let quadratic = |g: &Mat| (xi.transpose() * g * xi)[0];
                 let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in)];
+                (piece.phi * xi, integrals)
+            } else {
+                let (phi, integrals) = self.integrals(&c, &m, regime, &xi, length);
+                (phi * xi, integrals)
+            };
+            let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
+            if !outside(&end) {
                 self.accumulate(&c, &xi, &end, length, integrals);
                 xi = end;
                 remaining -= length;
@@ -704,7 +841,7 @@ impl ExtendedHarvester {
                     })
                     .min_by(|a, b| a.1.total_cmp(&b.1))
                     .expect("an exit crossed");
-                let integrals = self.integrals(&c, &m, regime, &xi, hi);
+                let (_, integrals) = self.integrals(&c, &m, regime, &xi, hi);
                 self.accumulate(&c, &xi, &at_hi, hi, integrals);
                 xi = at_hi;
                 remaining -= hi;
