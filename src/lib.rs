@@ -11,7 +11,7 @@ pub use fmu_framework as fmi;
 use fmu_framework::variables::Validity::{Finite, Fraction, NonNegative, Positive};
 use fmu_framework::variables::Variability::{Continuous, Discrete};
 use fmu_framework::{
-    DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, Model, ModelExchange, ModelInfo,
+    Configuration, DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, Model, ModelExchange, ModelInfo,
     OutputDerivatives, Row, Step, Variable,
 };
 use physics::extended::{ExtendedHarvester, Extensions};
@@ -662,7 +662,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
 };
 
 /// The BS-EHSA FMU model.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct BallScrewEhsa {
     harvester: Harvester,
     /// The opt-in extensions; all off is the paper's model.
@@ -676,6 +676,29 @@ pub struct BallScrewEhsa {
     /// The extended regime is classified afresh at the first step, once
     /// the importer has set the inputs.
     fresh: bool,
+}
+
+impl Clone for BallScrewEhsa {
+    fn clone(&self) -> Self {
+        let mut to = Self::new();
+        to.clone_from(self);
+        to
+    }
+
+    /// Field by field, the boxed extended state in its own box: an FMU state
+    /// taken or restored in place allocates nothing, extensions on or off.
+    fn clone_from(&mut self, source: &Self) {
+        let Self {
+            harvester,
+            ext,
+            stored_at_start,
+            extended,
+            fresh,
+        } = source;
+        self.harvester.clone_from(harvester);
+        (self.ext, self.stored_at_start, self.fresh) = (*ext, *stored_at_start, *fresh);
+        self.extended.clone_from(extended);
+    }
 }
 
 /// `E_stored` of the paper's model: kinetic energy of the sprung mass and of
@@ -1064,6 +1087,30 @@ impl Model for BallScrewEhsa {
         get: Self::output_derivative,
     });
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
+    /// Every extension on, at values that switch regimes many times a
+    /// second (the rod sticks, hits its 1.5-mm stops, the bridge opens and
+    /// closes into the battery), and the bridge into the resistor behind
+    /// the coil: the conformance suite runs its allocation, thread and
+    /// FMU-state checks in each (tests/extensions.rs checks they switch).
+    const CONFIGURATIONS: &'static [Configuration] = &[
+        Configuration {
+            name: "all extensions on",
+            values: &[
+                ("F_c", 300.0),
+                ("F_s", 400.0),
+                ("c_v", 50.0),
+                ("stroke_max", 0.0015),
+                ("k_stop", 1e6),
+                ("c_stop", 500.0),
+                ("load_type", 2.0),
+                ("L_coil", 0.01),
+            ],
+        },
+        Configuration {
+            name: "diode bridge into the resistor, coil",
+            values: &[("load_type", 1.0), ("L_coil", 0.01)],
+        },
+    ];
     // The excitation is a function of time; nothing in the model is not smooth.
     const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange {
         set_time: |e, t| e.harvester.time = t,

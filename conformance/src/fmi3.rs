@@ -108,6 +108,18 @@ impl<T: Target> Fmu3<T> {
         unsafe { (T::API3.fmi3SetFloat64)(self.c, &vr, 1, &value, 1) }
     }
 
+    /// Sets the values of `config`, each of which must be accepted.
+    pub fn configure(&self, config: &fmu_framework::Configuration) {
+        for &(name, value) in config.values {
+            let vr = crate::importer::vr::<T>(name);
+            let status = match T::M::variables()[vr as usize].ty() {
+                fmu_framework::Type::Real => self.set(vr, value),
+                fmu_framework::Type::Integer => unsafe { (T::API3.fmi3SetInt32)(self.c, &vr, 1, &(value as i32), 1) },
+            };
+            assert_eq!(status, OK, "{}: {name} = {value}: {:?}", config.name, self.log.messages());
+        }
+    }
+
     pub fn get(&self, vr: u32) -> f64 {
         let mut x = f64::NAN;
         let status = unsafe { (T::API3.fmi3GetFloat64)(self.c, &vr, 1, &mut x, 1) };
@@ -230,9 +242,15 @@ impl Reached3 {
 /// A fresh instance driven into `state`, with an input away from its start
 /// and, once running, some history.
 pub fn driven_to<T: Target>(kind: Kind, state: Reached3) -> Fmu3<T> {
+    driven_to_in(kind, state, &crate::configurations::DEFAULT)
+}
+
+/// [`driven_to`] with the values of `config` set first.
+pub fn driven_to_in<T: Target>(kind: Kind, state: Reached3, config: &fmu_framework::Configuration) -> Fmu3<T> {
     let roles = Roles::of::<T>();
     let fmu = Fmu3::<T>::instantiate(kind);
     let api = fmu.api();
+    fmu.configure(config);
     assert_eq!(fmu.set(roles.input, roles.other_value(roles.input)), OK);
     if state == Reached3::Instantiated {
         return fmu;
@@ -839,31 +857,34 @@ pub fn fmi3_model_exchange_equals_fmi2<T: Target>() {
 pub fn fmi3_calls_allocate_nothing<T: Target>() {
     use crate::alloc::allocations;
     let roles = Roles::of::<T>();
-    let fmu = driven_to::<T>(Kind::CoSimulation, Reached3::StepMode);
-    let api = fmu.api();
-    let outputs = &roles.outputs;
-    let mut values = vec![0.0; outputs.len()];
-    let input = roles.input;
-    let value = roles.other_value(input);
-    let mut t = 0.01;
-    let mut step = |t: &mut f64| unsafe {
-        assert_eq!(fmu.step(*t, 1e-3), OK);
-        *t += 1e-3;
-        assert_eq!(
-            (api.fmi3GetFloat64)(
-                fmu.c,
-                outputs.as_ptr(),
-                outputs.len(),
-                values.as_mut_ptr(),
-                outputs.len()
-            ),
-            OK
-        );
-        assert_eq!((api.fmi3SetFloat64)(fmu.c, &input, 1, &value, 1), OK);
-    };
-    step(&mut t); // warm-up
-    let n = allocations(|| (0..5_000).for_each(|_| step(&mut t)));
-    assert_eq!(n, 0, "allocations in 5,000 FMI 3.0 steps");
+    for config in crate::configurations::every::<T>() {
+        let fmu = driven_to_in::<T>(Kind::CoSimulation, Reached3::StepMode, config);
+        let api = fmu.api();
+        let outputs = &roles.outputs;
+        let mut values = vec![0.0; outputs.len()];
+        let input = roles.input;
+        let value = roles.other_value(input);
+        let mut t = 0.01;
+        let mut step = |t: &mut f64| unsafe {
+            assert_eq!(fmu.step(*t, 1e-3), OK);
+            *t += 1e-3;
+            assert_eq!(
+                (api.fmi3GetFloat64)(
+                    fmu.c,
+                    outputs.as_ptr(),
+                    outputs.len(),
+                    values.as_mut_ptr(),
+                    outputs.len()
+                ),
+                OK
+            );
+            assert_eq!((api.fmi3SetFloat64)(fmu.c, &input, 1, &value, 1), OK);
+        };
+        step(&mut t); // warm-up
+        let n = allocations(|| (0..5_000).for_each(|_| step(&mut t)));
+        assert_eq!(n, 0, "{}: allocations in 5,000 FMI 3.0 steps", config.name);
+    }
+    let api = T::API3;
     if !capabilities::<T::M>().model_exchange {
         return;
     }
@@ -889,9 +910,16 @@ pub fn fmi3_calls_allocate_nothing<T: Target>() {
 /// Four FMI 3.0 instances stepped on four threads equal the same four runs
 /// one after the other, bit for bit.
 pub fn fmi3_four_threads_equal_four_serial_runs<T: Target>() {
+    for config in crate::configurations::every::<T>() {
+        fmi3_four_threads_equal_four_serial_runs_in::<T>(config);
+    }
+}
+
+fn fmi3_four_threads_equal_four_serial_runs_in<T: Target>(config: &fmu_framework::Configuration) {
     let run = |i: usize| -> Vec<u64> {
         let roles = Roles::of::<T>();
         let fmu = Fmu3::<T>::instantiate(Kind::CoSimulation);
+        fmu.configure(config);
         assert_eq!(
             fmu.set(roles.input, roles.other_value(roles.input) * (1.0 + i as f64)),
             OK
@@ -908,7 +936,7 @@ pub fn fmi3_four_threads_equal_four_serial_runs<T: Target>() {
         let handles: Vec<_> = (0..4).map(|i| scope.spawn(move || run(i))).collect();
         handles.into_iter().map(|h| h.join().expect("no panic")).collect()
     });
-    assert_eq!(serial, parallel);
+    assert_eq!(serial, parallel, "{}", config.name);
 }
 
 /// Co-Simulation with `eventModeUsed`: initialization ends in Event Mode,

@@ -342,6 +342,18 @@ impl<T: Target> Slave<T> {
         })
     }
 
+    /// Sets the values of `config` (before initialization), each accepted.
+    fn configure(&self, config: &fmu_framework::Configuration) {
+        for &(name, value) in config.values {
+            let vr = crate::importer::vr::<T>(name);
+            let status = match T::M::variables()[vr as usize].ty() {
+                fmu_framework::Type::Real => unsafe { (T::API.fmi2SetReal)(self.c, &vr, 1, &value) },
+                fmu_framework::Type::Integer => unsafe { (T::API.fmi2SetInteger)(self.c, &vr, 1, &(value as i32)) },
+            };
+            assert_eq!(status, OK, "{}: {name} = {value}", config.name);
+        }
+    }
+
     /// Instantiated and initialized with the start values, at t = 0.
     fn ready() -> Self {
         let slave = Self::new(1, &guid::<T>(), None, false).expect("instantiates");
@@ -603,8 +615,19 @@ fn instantiate<T: Target>(input: &mut Reader<T>, slaves: &mut Vec<Slave<T>>) {
         2 => Some(CString::new(input.take(16).iter().map(|&b| b.max(1)).collect::<Vec<u8>>()).unwrap()),
         _ => None,
     };
-    let logging_on = input.bool();
+    // The byte of loggingOn: its upper bits pick the model's configuration
+    // (0: the defaults), so that the inputs read as before.
+    let flags = input.u8();
+    let logging_on = flags & 1 == 1;
     if let Some(slave) = Slave::new(fmu_type, &guid, resources.as_deref(), logging_on) {
+        let configs = T::M::CONFIGURATIONS;
+        if let Some(config) = usize::from(flags >> 1)
+            .checked_rem(configs.len() + 1)
+            .and_then(|k| k.checked_sub(1))
+            .map(|k| &configs[k])
+        {
+            slave.configure(config);
+        }
         slaves.push(slave);
     }
 }

@@ -155,6 +155,35 @@ impl<T: Target> Fmu<T> {
         }
     }
 
+    /// Instantiated in `config` (its values set, Reals and Integers by
+    /// name), initialized at t = 0, ready to step.
+    pub fn ready_in(config: &fmu_framework::Configuration) -> Self {
+        let fmu = Self::instantiate("test");
+        assert_eq!(unsafe { (T::API.fmi2SetupExperiment)(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        fmu.configure(config);
+        assert_eq!(unsafe { (T::API.fmi2EnterInitializationMode)(fmu.c) }, OK);
+        assert_eq!(
+            unsafe { (T::API.fmi2ExitInitializationMode)(fmu.c) },
+            OK,
+            "{}: {:?}",
+            config.name,
+            fmu.log.messages()
+        );
+        fmu
+    }
+
+    /// Sets the values of `config`, each of which must be accepted.
+    pub fn configure(&self, config: &fmu_framework::Configuration) {
+        for &(name, value) in config.values {
+            let vr = vr::<T>(name);
+            let status = match T::M::variables()[vr as usize].ty() {
+                fmu_framework::Type::Real => self.set_vr(vr, value),
+                fmu_framework::Type::Integer => unsafe { (T::API.fmi2SetInteger)(self.c, &vr, 1, &(value as i32)) },
+            };
+            assert_eq!(status, OK, "{}: {name} = {value}: {:?}", config.name, self.log.messages());
+        }
+    }
+
     /// Instantiated with `params` (Reals by name), initialized at t = 0, ready to step.
     pub fn ready(params: &[(&str, f64)]) -> Self {
         let fmu = Self::instantiate("test");

@@ -16,6 +16,7 @@
 
 pub mod alloc;
 pub mod arguments;
+pub mod configurations;
 pub mod fmi3;
 pub mod fuzz;
 pub mod importer;
@@ -91,6 +92,8 @@ macro_rules! suite {
             arguments::null_and_foreign_instances,
             arguments::instantiate_arguments,
             arguments::capabilities_match_the_calls,
+            configurations::declared_configurations_are_valid,
+            configurations::fmu_states_resume_bit_for_bit_in_every_configuration,
             no_alloc::the_counter_counts,
             no_alloc::do_step_allocates_nothing,
             no_alloc::get_and_set_allocate_nothing,

@@ -6,9 +6,10 @@
 //! million times a run must not touch the allocator in its inner loop.
 
 use crate::alloc::allocations;
+use crate::configurations::every;
 use crate::importer::OK;
 use crate::{Fmu, Roles, Target};
-use fmu_framework::capabilities;
+use fmu_framework::{Configuration, capabilities};
 use fmu_framework::ffi::fmi2FMUstate;
 
 pub fn the_counter_counts<T: Target>() {
@@ -17,7 +18,14 @@ pub fn the_counter_counts<T: Target>() {
 }
 
 pub fn do_step_allocates_nothing<T: Target>() {
-    let fmu = Fmu::<T>::ready(&[]);
+    for config in every::<T>() {
+        do_step_allocates_nothing_in::<T>(config);
+    }
+}
+
+fn do_step_allocates_nothing_in<T: Target>(config: &Configuration) {
+    let name = config.name;
+    let fmu = Fmu::<T>::ready_in(config);
     let api = fmu.api();
     fmu.run(100, 1e-3); // warm-up: what a model caches for 1 ms is built
     let t0 = fmu.time();
@@ -28,7 +36,7 @@ pub fn do_step_allocates_nothing<T: Target>() {
             assert_eq!(unsafe { (api.fmi2DoStep)(fmu.c, t, next - t, 1) }, OK);
         }
     });
-    assert_eq!(n, 0, "allocations in 10,000 fmi2DoStep at 1 ms");
+    assert_eq!(n, 0, "{name}: allocations in 10,000 fmi2DoStep at 1 ms");
     // Alternating step sizes (after one of each as warm-up).
     let mut t = fmu.time();
     for h in [2.5e-3, 1e-3] {
@@ -42,12 +50,19 @@ pub fn do_step_allocates_nothing<T: Target>() {
             t += h;
         }
     });
-    assert_eq!(n, 0, "allocations in 1,000 fmi2DoStep of alternating sizes");
+    assert_eq!(n, 0, "{name}: allocations in 1,000 fmi2DoStep of alternating sizes");
 }
 
 pub fn get_and_set_allocate_nothing<T: Target>() {
+    for config in every::<T>() {
+        get_and_set_allocate_nothing_in::<T>(config);
+    }
+}
+
+fn get_and_set_allocate_nothing_in<T: Target>(config: &Configuration) {
+    let name = config.name;
     let roles = Roles::of::<T>();
-    let fmu = Fmu::<T>::ready(&[]);
+    let fmu = Fmu::<T>::ready_in(config);
     let api = fmu.api();
     fmu.run(10, 1e-3);
     let vrs = &roles.outputs;
@@ -60,7 +75,7 @@ pub fn get_and_set_allocate_nothing<T: Target>() {
             assert_eq!(get(), OK);
         }
     });
-    assert_eq!(n, 0, "allocations in 10,000 fmi2GetReal of all {} outputs", vrs.len());
+    assert_eq!(n, 0, "{name}: allocations in 10,000 fmi2GetReal of all {} outputs", vrs.len());
     let inputs = &roles.inputs;
     let values: Vec<f64> = inputs.iter().map(|&vr| roles.other_value(vr)).collect();
     let n = allocations(|| {
@@ -71,8 +86,9 @@ pub fn get_and_set_allocate_nothing<T: Target>() {
             );
         }
     });
-    assert_eq!(n, 0, "allocations in 10,000 fmi2SetReal of all {} inputs", inputs.len());
-    if capabilities::<T::M>().max_output_derivative_order > 0 {
+    assert_eq!(n, 0, "{name}: allocations in 10,000 fmi2SetReal of all {} inputs", inputs.len());
+    // A configuration may refuse output derivatives (and say so): the defaults give them.
+    if capabilities::<T::M>().max_output_derivative_order > 0 && config.values.is_empty() {
         let n = allocations(|| {
             for _ in 0..10_000 {
                 let mut d = 0.0;
@@ -91,19 +107,25 @@ pub fn input_derivatives_allocate_nothing<T: Target>() {
     let (Some(input), true) = (roles.continuous_input, capabilities::<T::M>().can_interpolate_inputs) else {
         return;
     };
-    let fmu = Fmu::<T>::ready(&[]);
-    let api = fmu.api();
-    fmu.run(10, 1e-3);
-    let n = allocations(|| {
-        for i in 0..10_000 {
-            let rate = 1e-3 * i as f64;
-            assert_eq!(
-                unsafe { (api.fmi2SetRealInputDerivatives)(fmu.c, &input, 1, &1, &rate) },
-                OK
-            );
-        }
-    });
-    assert_eq!(n, 0, "allocations in 10,000 fmi2SetRealInputDerivatives");
+    for config in every::<T>() {
+        let fmu = Fmu::<T>::ready_in(config);
+        let api = fmu.api();
+        fmu.run(10, 1e-3);
+        // Set and used by a step each time.
+        let mut t = fmu.time();
+        let n = allocations(|| {
+            for i in 0..1_000 {
+                let rate = 1e-3 * i as f64;
+                assert_eq!(
+                    unsafe { (api.fmi2SetRealInputDerivatives)(fmu.c, &input, 1, &1, &rate) },
+                    OK
+                );
+                assert_eq!(unsafe { (api.fmi2DoStep)(fmu.c, t, 1e-3, 1) }, OK);
+                t += 1e-3;
+            }
+        });
+        assert_eq!(n, 0, "{}: allocations in 1,000 fmi2SetRealInputDerivatives + fmi2DoStep", config.name);
+    }
 }
 
 pub fn directional_derivatives_allocate_nothing<T: Target>() {
@@ -128,8 +150,14 @@ pub fn directional_derivatives_allocate_nothing<T: Target>() {
 
 pub fn fmu_state_in_place_allocates_nothing<T: Target>() {
     // An FMU state updated in place (fmi2GetFMUstate into a slot holding one
-    // of ours) and restored: both copies of the model.
-    let fmu = Fmu::<T>::ready(&[]);
+    // of ours) and restored: both copies of the model, in every configuration.
+    for config in every::<T>() {
+        fmu_state_in_place_allocates_nothing_in::<T>(config);
+    }
+}
+
+fn fmu_state_in_place_allocates_nothing_in<T: Target>(config: &Configuration) {
+    let fmu = Fmu::<T>::ready_in(config);
     let api = fmu.api();
     fmu.run(10, 1e-3);
     let mut s: fmi2FMUstate = fmu.state();
@@ -143,7 +171,11 @@ pub fn fmu_state_in_place_allocates_nothing<T: Target>() {
             assert_eq!(unsafe { (api.fmi2SetFMUstate)(fmu.c, s) }, OK);
         }
     });
-    assert_eq!(n, 0, "allocations in 1,000 in-place fmi2GetFMUstate + fmi2SetFMUstate");
+    assert_eq!(
+        n, 0,
+        "{}: allocations in 1,000 in-place fmi2GetFMUstate + fmi2SetFMUstate",
+        config.name
+    );
 }
 
 /// The Model Exchange inner loop (what an integrator calls per stage and per

@@ -1,19 +1,21 @@
 //! Eight instances stepped concurrently on eight threads give bit-identical
 //! results to the same eight runs done one after the other: instances share
-//! nothing mutable.
+//! nothing mutable; in every configuration the model declares.
 
+use crate::configurations::every;
 use crate::importer::OK;
 use crate::{Fmu, Roles, Target};
-use fmu_framework::capabilities;
+use fmu_framework::{Configuration, capabilities};
 use std::sync::Barrier;
 
 /// One run: a parameter, an input and step sizes that differ by `i`, with an
 /// FMU-state rollback and a serialization round trip on the way. Returns
 /// every value at the end, as bits, and the serialized final state.
-fn run<T: Target>(i: usize, barrier: Option<&Barrier>) -> (Vec<u64>, Vec<u8>) {
+fn run<T: Target>(i: usize, barrier: Option<&Barrier>, config: &Configuration) -> (Vec<u64>, Vec<u8>) {
     let roles = Roles::of::<T>();
     let fmu = Fmu::<T>::instantiate("thread");
     let api = fmu.api();
+    fmu.configure(config);
     if i % 2 == 1 {
         assert_eq!(fmu.set_vr(roles.parameter, roles.other_value(roles.parameter)), OK);
     }
@@ -54,38 +56,48 @@ fn run<T: Target>(i: usize, barrier: Option<&Barrier>) -> (Vec<u64>, Vec<u8>) {
     (values, fmu.serialized_now())
 }
 
+/// In every configuration of the model.
 pub fn eight_threads_equal_eight_serial_runs<T: Target>() {
-    let serial: Vec<_> = (0..8).map(|i| run::<T>(i, None)).collect();
+    for config in every::<T>() {
+        eight_threads_equal_eight_serial_runs_in::<T>(config);
+    }
+}
+
+fn eight_threads_equal_eight_serial_runs_in<T: Target>(config: &Configuration) {
+    let name = config.name;
+    let serial: Vec<_> = (0..8).map(|i| run::<T>(i, None, config)).collect();
     let barrier = Barrier::new(8);
     let parallel: Vec<_> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..8)
             .map(|i| {
                 scope.spawn({
                     let barrier = &barrier;
-                    move || run::<T>(i, Some(barrier))
+                    move || run::<T>(i, Some(barrier), config)
                 })
             })
             .collect();
         handles.into_iter().map(|h| h.join().expect("no panic")).collect()
     });
     for (i, (s, p)) in serial.iter().zip(&parallel).enumerate() {
-        assert_eq!(s.0, p.0, "instance {i}: values differ");
-        assert_eq!(s.1, p.1, "instance {i}: FMU states differ");
+        assert_eq!(s.0, p.0, "{name}: instance {i}: values differ");
+        assert_eq!(s.1, p.1, "{name}: instance {i}: FMU states differ");
     }
     // And the eight runs are really different runs.
     for i in 1..8 {
-        assert_ne!(serial[0].1, serial[i].1);
+        assert_ne!(serial[0].1, serial[i].1, "{name}");
     }
 }
 
 pub fn concurrent_instantiation_and_free<T: Target>() {
     // Instances made and freed on many threads at once, each stepping a
-    // little: no interference, no crash.
+    // little, in each configuration in turn: no interference, no crash.
+    let configs: Vec<_> = every::<T>().collect();
     std::thread::scope(|scope| {
-        for _ in 0..8 {
+        for thread in 0..8 {
+            let configs = &configs;
             scope.spawn(move || {
-                for _ in 0..50 {
-                    let fmu = Fmu::<T>::ready(&[]);
+                for i in 0..50 {
+                    let fmu = Fmu::<T>::ready_in(configs[(thread + i) % configs.len()]);
                     fmu.run(5, 1e-3);
                     assert!(fmu.get_all().iter().all(|x| x.is_finite()));
                 }

@@ -783,12 +783,21 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Updates a state taken earlier to this one, in place: with a model
+    /// whose `clone_from` reuses its storage, no allocation.
+    pub fn get_fmu_state_into(&self, snapshot: &mut Snapshot<M>) {
+        snapshot.state = self.state;
+        snapshot.start_time = self.start_time;
+        snapshot.stop_time = self.stop_time;
+        snapshot.model.clone_from(&self.model);
+    }
+
     /// Restores a state saved earlier; this also leaves the Error state.
     pub fn set_fmu_state(&mut self, snapshot: &Snapshot<M>) {
         self.state = snapshot.state;
         self.start_time = snapshot.start_time;
         self.stop_time = snapshot.stop_time;
-        self.model = snapshot.model.clone();
+        self.model.clone_from(&snapshot.model);
     }
 
     pub fn serialize(&self, snapshot: &Snapshot<M>) -> Result<Vec<u8>, Failure> {

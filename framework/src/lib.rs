@@ -105,6 +105,17 @@ pub struct ModelExchange<M: Model> {
     pub next_time_event: fn(&M) -> Option<f64>,
 }
 
+/// A named set of parameter values, set before initialization, that a model
+/// declares beside its defaults ([`Model::CONFIGURATIONS`]): the
+/// conformance suite runs its allocation, thread and FMU-state checks in
+/// each, and the fuzz targets instantiate in each.
+#[derive(Clone, Copy, Debug)]
+pub struct Configuration {
+    pub name: &'static str,
+    /// `(variable name, value)`; an Integer variable's value as an integral `f64`.
+    pub values: &'static [(&'static str, f64)],
+}
+
 /// A model the framework can export. The framework checks value references,
 /// types, causalities, the FMI state and every value against the table's
 /// [`Validity`] before it calls into the model. The capabilities written to
@@ -176,6 +187,10 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = None;
     /// Offered as Model Exchange too (same binary and modelIdentifier).
     const MODEL_EXCHANGE: Option<ModelExchange<Self>> = None;
+    /// Configurations beside the defaults the conformance suite must run
+    /// too (a guarantee not tested in every configuration is not one):
+    /// e.g. a model's opt-in physics switched on.
+    const CONFIGURATIONS: &'static [Configuration] = &[];
 }
 
 /// The continuous states of Model Exchange in their order (the order of the

@@ -569,10 +569,33 @@ pub unsafe fn get_fmu_state_as<M: Model, C: Function>(
     unsafe {
         guarded::<M, _>(c, call, |inst, states| {
             let slot = slice_mut(state, 1, "FMUstate")?;
-            let snapshot = inst.get_fmu_state();
-            store_state(slot, states, snapshot)
+            store_current_state(slot, states, inst)
         })
     }
+}
+
+/// Puts the instance's state into `*slot`: in place if it holds one of our
+/// states (no allocation for a model whose `clone_from` reuses storage),
+/// else as a new one.
+fn store_current_state<M: Model>(
+    slot: &mut [fmi2FMUstate],
+    states: &mut Vec<*mut Snapshot<M>>,
+    inst: &Instance<M>,
+) -> Result<Status, Failure> {
+    let existing = slot[0].cast::<Snapshot<M>>();
+    if existing.is_null() {
+        let fresh = Box::into_raw(Box::new(inst.get_fmu_state()));
+        states.push(fresh);
+        slot[0] = fresh.cast();
+    } else if states.contains(&existing) {
+        // SAFETY: one of ours, alive (it is in `states`).
+        inst.get_fmu_state_into(unsafe { &mut *existing });
+    } else {
+        return Err(format!(
+            "*FMUstate = {existing:p} is neither NULL nor an FMU state of this instance"
+        ));
+    }
+    Ok(Status::Ok)
 }
 
 /// Puts `snapshot` into `*slot`: in place if it holds one of our states,
