@@ -1088,7 +1088,7 @@ impl Model for BallScrewEhsa {
     });
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
     /// Every extension on, at values that switch regimes many times a
-    /// second (the rod sticks, hits its 1.5-mm stops, the bridge opens and
+    /// second (the rod sticks, hits its 0.5-mm stops, the bridge opens and
     /// closes into the battery), and the bridge into the resistor behind
     /// the coil: the conformance suite runs its allocation, thread and
     /// FMU-state checks in each (tests/extensions.rs checks they switch).
@@ -1099,10 +1099,13 @@ impl Model for BallScrewEhsa {
                 ("F_c", 300.0),
                 ("F_s", 400.0),
                 ("c_v", 50.0),
-                ("stroke_max", 0.0015),
+                ("stroke_max", 0.0005),
                 ("k_stop", 1e6),
                 ("c_stop", 500.0),
                 ("load_type", 2.0),
+                // A 1-V battery, so that the bridge conducts at the
+                // strokes the friction leaves (13 mm/s).
+                ("V_bat", 1.0),
                 ("L_coil", 0.01),
             ],
         },

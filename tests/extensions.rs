@@ -365,3 +365,53 @@ fn initialization_mode_shows_the_extended_outputs() {
     let after: Vec<f64> = names.iter().map(|n| fmu.get(n)).collect();
     assert_eq!(before, after);
 }
+
+#[test]
+fn the_declared_configurations_switch_regimes_within_the_suites_runs() {
+    // The conformance suite runs its allocation, thread and FMU-state checks
+    // in each configuration over 100 to 10,000 steps of 1 ms: the regimes
+    // must switch within the first second for the checks to cover the switching paths. Each
+    // digit of `mode` (rod, stop, bridge) must take more than one value.
+    use fmu_framework::Model;
+    let configs = ballscrew_ehsa::BallScrewEhsa::CONFIGURATIONS;
+    assert!(configs.iter().any(|c| c.name == "all extensions on"));
+    for config in configs {
+        let reals: Vec<(&str, f64)> = config
+            .values
+            .iter()
+            .copied()
+            .filter(|(n, _)| *n != "load_type")
+            .collect();
+        let integers: Vec<(&str, i32)> = config
+            .values
+            .iter()
+            .filter(|(n, _)| *n == "load_type")
+            .map(|&(n, x)| (n, x as i32))
+            .collect();
+        let fmu = extended(&reals, &integers);
+        let (mut modes, mut changes, mut last) = (Vec::new(), 0, get_integer(&fmu, "mode"));
+        for i in 0..1000 {
+            assert_eq!(fmu.step(i as f64 * 1e-3, 1e-3), OK);
+            let mode = get_integer(&fmu, "mode");
+            changes += usize::from(mode != last);
+            last = mode;
+            modes.push(mode);
+        }
+        let digits = |k: u32| {
+            let mut d: Vec<i32> = modes.iter().map(|m| m / 10i32.pow(k) % 10).collect();
+            d.sort_unstable();
+            d.dedup();
+            d.len()
+        };
+        let all = config.name == "all extensions on";
+        assert!(changes >= 10, "{}: {changes} changes: {modes:?}", config.name);
+        assert!(digits(2) > 1, "{}: the bridge never switches: {modes:?}", config.name);
+        if all {
+            assert!(
+                digits(0) > 1 && digits(1) > 1,
+                "{}: rod or stop never switch: {modes:?}",
+                config.name
+            );
+        }
+    }
+}

@@ -33,7 +33,12 @@ pub fn declared_configurations_are_valid<T: Target>() {
         for (name, value) in config.values {
             let var = table.iter().find(|v| v.name == *name);
             let var = var.unwrap_or_else(|| panic!("{}: no variable {name}", config.name));
-            assert_eq!(var.causality, Causality::Parameter, "{}: {name} is no parameter", config.name);
+            assert_eq!(
+                var.causality,
+                Causality::Parameter,
+                "{}: {name} is no parameter",
+                config.name
+            );
             assert!(
                 defaults.get_all()[table.iter().position(|v| v.name == *name).unwrap()] != *value,
                 "{}: {name} = {value} is its start value",
@@ -70,7 +75,9 @@ pub fn fmu_states_resume_bit_for_bit_in_every_configuration<T: Target>() {
         let copy = fmu.deserialize(&bytes).expect("own state deserializes");
         again(&fmu, copy);
         let fresh = Fmu::<T>::ready(&[]);
-        let copy = fresh.deserialize(&bytes).expect("a state deserializes into another instance");
+        let copy = fresh
+            .deserialize(&bytes)
+            .expect("a state deserializes into another instance");
         again(&fresh, copy);
         // In place: `saved` updated to a later point, run past, restored.
         let mut slot = saved;
@@ -80,6 +87,11 @@ pub fn fmu_states_resume_bit_for_bit_in_every_configuration<T: Target>() {
         let then = (bits(&fmu), fmu.serialized_now());
         fmu.run(200, 1e-3);
         assert_eq!(unsafe { (api.fmi2SetFMUstate)(fmu.c, slot) }, OK);
-        assert_eq!((bits(&fmu), fmu.serialized_now()), then, "{}: in-place state", config.name);
+        assert_eq!(
+            (bits(&fmu), fmu.serialized_now()),
+            then,
+            "{}: in-place state",
+            config.name
+        );
     }
 }

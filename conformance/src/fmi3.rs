@@ -116,7 +116,13 @@ impl<T: Target> Fmu3<T> {
                 fmu_framework::Type::Real => self.set(vr, value),
                 fmu_framework::Type::Integer => unsafe { (T::API3.fmi3SetInt32)(self.c, &vr, 1, &(value as i32), 1) },
             };
-            assert_eq!(status, OK, "{}: {name} = {value}: {:?}", config.name, self.log.messages());
+            assert_eq!(
+                status,
+                OK,
+                "{}: {name} = {value}: {:?}",
+                config.name,
+                self.log.messages()
+            );
         }
     }
 

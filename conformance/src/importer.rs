@@ -180,7 +180,13 @@ impl<T: Target> Fmu<T> {
                 fmu_framework::Type::Real => self.set_vr(vr, value),
                 fmu_framework::Type::Integer => unsafe { (T::API.fmi2SetInteger)(self.c, &vr, 1, &(value as i32)) },
             };
-            assert_eq!(status, OK, "{}: {name} = {value}: {:?}", config.name, self.log.messages());
+            assert_eq!(
+                status,
+                OK,
+                "{}: {name} = {value}: {:?}",
+                config.name,
+                self.log.messages()
+            );
         }
     }
 

@@ -9,8 +9,8 @@ use crate::alloc::allocations;
 use crate::configurations::every;
 use crate::importer::OK;
 use crate::{Fmu, Roles, Target};
-use fmu_framework::{Configuration, capabilities};
 use fmu_framework::ffi::fmi2FMUstate;
+use fmu_framework::{Configuration, capabilities};
 
 pub fn the_counter_counts<T: Target>() {
     assert_eq!(allocations(|| drop(std::hint::black_box(vec![1u8; 10]))), 1);
@@ -75,7 +75,12 @@ fn get_and_set_allocate_nothing_in<T: Target>(config: &Configuration) {
             assert_eq!(get(), OK);
         }
     });
-    assert_eq!(n, 0, "{name}: allocations in 10,000 fmi2GetReal of all {} outputs", vrs.len());
+    assert_eq!(
+        n,
+        0,
+        "{name}: allocations in 10,000 fmi2GetReal of all {} outputs",
+        vrs.len()
+    );
     let inputs = &roles.inputs;
     let values: Vec<f64> = inputs.iter().map(|&vr| roles.other_value(vr)).collect();
     let n = allocations(|| {
@@ -86,7 +91,12 @@ fn get_and_set_allocate_nothing_in<T: Target>(config: &Configuration) {
             );
         }
     });
-    assert_eq!(n, 0, "{name}: allocations in 10,000 fmi2SetReal of all {} inputs", inputs.len());
+    assert_eq!(
+        n,
+        0,
+        "{name}: allocations in 10,000 fmi2SetReal of all {} inputs",
+        inputs.len()
+    );
     // A configuration may refuse output derivatives (and say so): the defaults give them.
     if capabilities::<T::M>().max_output_derivative_order > 0 && config.values.is_empty() {
         let n = allocations(|| {
@@ -124,7 +134,11 @@ pub fn input_derivatives_allocate_nothing<T: Target>() {
                 t += 1e-3;
             }
         });
-        assert_eq!(n, 0, "{}: allocations in 1,000 fmi2SetRealInputDerivatives + fmi2DoStep", config.name);
+        assert_eq!(
+            n, 0,
+            "{}: allocations in 1,000 fmi2SetRealInputDerivatives + fmi2DoStep",
+            config.name
+        );
     }
 }
 
