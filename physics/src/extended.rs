@@ -33,7 +33,6 @@ const A1: usize = 8;
 const A2: usize = 9;
 
 type Mat = SMatrix<f64, N, N>;
-type Mat2 = SMatrix<f64, { 2 * N }, { 2 * N }>;
 type Vec10 = SMatrix<f64, N, 1>;
 type Row = SMatrix<f64, 1, N>;
 
@@ -295,41 +294,22 @@ struct Piece {
     g_in: Mat,
 }
 
-impl Piece {
-    fn zero() -> Self {
-        Self {
-            phi: Mat::zeros(),
-            g_v: Mat::zeros(),
-            g_i: Mat::zeros(),
-            g_in: Mat::zeros(),
-        }
-    }
-}
-
 /// A piece's key: its regime, its length and the load it was made for.
 type Key = (Regime, u64, u64);
 
-/// How many recurring pieces are kept: a step length and a scan length for
-/// each regime a run visits (a dozen with every extension on).
-const CACHE_CAPACITY: usize = 24;
+/// How many recurring pieces are kept: a step length and a scan length (and
+/// the rest of a step after a scan) for each regime a run visits, a few
+/// dozen with every extension on.
+const CACHE_CAPACITY: usize = 64;
 
-/// The recurring pieces, in fixed storage, so that a step allocates nothing:
-/// replaced round-robin once full.
-#[derive(Debug)]
+/// The recurring pieces, replaced round-robin once full. Its storage is
+/// taken once, at the first piece (or the first copy into it), for the full
+/// capacity: a step, or an FMU state taken or restored in place, allocates
+/// nothing after that.
+#[derive(Debug, Default)]
 struct PieceCache {
-    keys: [Option<Key>; CACHE_CAPACITY],
-    pieces: [Piece; CACHE_CAPACITY],
+    entries: Vec<(Key, Piece)>,
     next: usize,
-}
-
-impl Default for PieceCache {
-    fn default() -> Self {
-        Self {
-            keys: [None; CACHE_CAPACITY],
-            pieces: [Piece::zero(); CACHE_CAPACITY],
-            next: 0,
-        }
-    }
 }
 
 impl Clone for PieceCache {
@@ -339,30 +319,43 @@ impl Clone for PieceCache {
         c
     }
 
-    /// Copies the filled slots only.
+    /// Copies the filled slots only, into storage of the full capacity.
     fn clone_from(&mut self, source: &Self) {
-        self.keys = source.keys;
-        self.next = source.next;
-        for (k, (to, from)) in source.keys.iter().zip(self.pieces.iter_mut().zip(&source.pieces)) {
-            if k.is_some() {
-                *to = *from;
-            }
+        if source.entries.is_empty() {
+            self.entries.clear();
+        } else {
+            self.reserve();
+            self.entries.clone_from(&source.entries);
         }
+        self.next = source.next;
     }
 }
 
 impl PieceCache {
+    fn reserve(&mut self) {
+        self.entries
+            .reserve_exact(CACHE_CAPACITY.saturating_sub(self.entries.len()));
+    }
+
     fn find(&self, key: &Key) -> Option<usize> {
-        self.keys.iter().position(|k| k.as_ref() == Some(key))
+        self.entries.iter().position(|(k, _)| k == key)
     }
 
     /// The slot `piece` is stored in under `key`.
     fn insert(&mut self, key: Key, piece: Piece) -> usize {
+        if self.entries.len() < CACHE_CAPACITY {
+            self.reserve();
+            self.entries.push((key, piece));
+            return self.entries.len() - 1;
+        }
         let slot = self.next;
-        self.keys[slot] = Some(key);
-        self.pieces[slot] = piece;
+        self.entries[slot] = (key, piece);
         self.next = (slot + 1) % CACHE_CAPACITY;
         slot
+    }
+
+    fn piece(&self, slot: usize) -> &Piece {
+        &self.entries[slot].1
     }
 }
 
@@ -816,7 +809,8 @@ impl ExtendedHarvester {
             // Before a switch the lengths recur step after step; after one,
             // not: the rest of such a step is taken with its moments.
             let (end, integrals) = if length == scan || !switched {
-                let piece = &self.cache.pieces[self.piece(&c, &m, regime, length)];
+                let slot = self.piece(&c, &m, regime, length);
+                let piece = self.cache.piece(slot);
                 let quadratic = |g: &Mat| (xi.transpose() * g * xi)[0];
                 let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in)];
                 (piece.phi * xi, integrals)
@@ -998,25 +992,33 @@ fn exp(m: &Mat, h: f64) -> Mat {
 }
 
 /// `exp(M tau)` and `G = integral_0^tau exp(M s)^T Q exp(M s) ds`, so that
-/// `integral xi^T Q xi = xi0^T G xi0`, by Van Loan's block exponential taken
-/// on a short step and doubled back up.
+/// `integral xi^T Q xi = xi0^T G xi0`, by Van Loan's block exponential
+/// `exp([[-M^T, Q], [0, M]] h0) = [[., G1], [0, exp(M h0)]]`, `G = exp(M h0)^T G1`,
+/// taken on a short step `h0` (`|M h0| <= 1/4`) and doubled back up. The
+/// exponential is its Taylor series to degree 14 (the next term is below
+/// 1e-17 of `|Q| h0`), evaluated by Horner's rule on the two blocks needed
+/// only: a third of the work of the dense 20 x 20 exponential.
 fn van_loan(m: &Mat, q: &Mat, tau: f64) -> (Mat, Mat) {
+    const DEGREE: usize = 14;
     let norm = (0..N)
         .map(|i| m.row(i).iter().map(|x| x.abs()).sum::<f64>())
         .fold(0.0, f64::max);
     let mut doublings = 0;
     let mut h0 = tau;
-    while norm * h0 > 0.5 && doublings < 200 {
+    while norm * h0 > 0.25 && doublings < 200 {
         h0 *= 0.5;
         doublings += 1;
     }
-    let mut block = Mat2::zeros();
-    block.fixed_view_mut::<N, N>(0, 0).copy_from(&(-m.transpose() * h0));
-    block.fixed_view_mut::<N, N>(0, N).copy_from(&(q * h0));
-    block.fixed_view_mut::<N, N>(N, N).copy_from(&(m * h0));
-    let e = block.exp();
-    let mut phi: Mat = e.fixed_view::<N, N>(N, N).into_owned();
-    let mut gram: Mat = phi.transpose() * e.fixed_view::<N, N>(0, N);
+    let (p, qh, r) = (-m.transpose() * h0, q * h0, m * h0);
+    // T <- I + C T / k, C = [[p, qh], [0, r]], T = [[., b], [0, d]].
+    let (mut b, mut d) = (Mat::zeros(), Mat::identity());
+    for k in (1..=DEGREE).rev() {
+        let inv = 1.0 / k as f64;
+        b = (p * b + qh * d) * inv;
+        d = r * d * inv + Mat::identity();
+    }
+    let mut phi = d;
+    let mut gram: Mat = phi.transpose() * b;
     for _ in 0..doublings {
         gram += phi.transpose() * gram * phi;
         phi *= phi;
