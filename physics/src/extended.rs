@@ -811,7 +811,7 @@ impl ExtendedHarvester {
             let (end, integrals) = if length == scan || !switched {
                 let slot = self.piece(&c, &m, regime, length);
                 let piece = self.cache.piece(slot);
-                let quadratic = |g: &Mat| (xi.transpose() * g * xi)[0];
+                let quadratic = |g: &Mat| (g * xi).dot(&xi);
                 let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in)];
                 (piece.phi * xi, integrals)
             } else {
