@@ -12,6 +12,8 @@
 //! fmi2GetFMUstate + fmi2SetFMUstate, serialization + deserialization of a
 //! state, fmi2Instantiate + fmi2FreeInstance, and one Model Exchange
 //! right-hand side (fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives).
+//! With `-- --extensions`: whole 20-s runs with the opt-in extensions on, each
+//! case against the model with them off.
 
 use libc::{c_char, c_int, c_uint, c_void, size_t};
 use std::ffi::{CStr, CString};
@@ -73,6 +75,8 @@ struct Api {
     exit_initialization_mode: unsafe extern "C" fn(Component) -> Status,
     reset: unsafe extern "C" fn(Component) -> Status,
     get_real: unsafe extern "C" fn(Component, *const c_uint, size_t, *mut f64) -> Status,
+    set_real: unsafe extern "C" fn(Component, *const c_uint, size_t, *const f64) -> Status,
+    set_integer: unsafe extern "C" fn(Component, *const c_uint, size_t, *const c_int) -> Status,
     do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> Status,
     get_fmu_state: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
     set_fmu_state: unsafe extern "C" fn(Component, FmuState) -> Status,
@@ -127,6 +131,8 @@ impl Api {
                 exit_initialization_mode: symbol(handle, "fmi2ExitInitializationMode"),
                 reset: symbol(handle, "fmi2Reset"),
                 get_real: symbol(handle, "fmi2GetReal"),
+                set_real: symbol(handle, "fmi2SetReal"),
+                set_integer: symbol(handle, "fmi2SetInteger"),
                 do_step: symbol(handle, "fmi2DoStep"),
                 get_fmu_state: symbol(handle, "fmi2GetFMUstate"),
                 set_fmu_state: symbol(handle, "fmi2SetFMUstate"),
@@ -291,7 +297,64 @@ fn guid_and_p_avg() -> (CString, u32) {
     (CString::new(guid).expect("GUID"), vr)
 }
 
+/// The value reference of the variable `name`, from the committed description.
+fn value_reference(name: &str) -> u32 {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
+    let xml = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    let at = xml
+        .find(&format!("name=\"{name}\""))
+        .unwrap_or_else(|| panic!("no variable {name}"));
+    let key = "valueReference=\"";
+    let start = at + xml[at..].find(key).expect("valueReference") + key.len();
+    xml[start..start + xml[start..].find('"').expect("closing quote")]
+        .parse()
+        .expect("a number")
+}
+
+/// The extension cases timed as whole 20-s runs: those of
+/// physics/examples/bench_extended.rs, `load_type` the one Integer.
+const EXTENSION_CASES: [(&str, &[(&str, f64)]); 7] = [
+    ("viscous c_v = 50", &[("c_v", 50.0)]),
+    ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
+    (
+        "stops +-50 mm",
+        &[("stroke_max", 0.05), ("k_stop", 1e6), ("c_stop", 500.0)],
+    ),
+    ("12 V battery", &[("load_type", 2.0)]),
+    ("coil 0.01 H, battery", &[("L_coil", 0.01), ("load_type", 2.0)]),
+    (
+        "all together",
+        &[
+            ("F_c", 300.0),
+            ("F_s", 400.0),
+            ("c_v", 50.0),
+            ("stroke_max", 0.0015),
+            ("k_stop", 1e6),
+            ("c_stop", 500.0),
+            ("load_type", 2.0),
+            ("L_coil", 0.01),
+        ],
+    ),
+    (
+        "conformance 'all extensions on'",
+        &[
+            ("F_c", 300.0),
+            ("F_s", 400.0),
+            ("c_v", 50.0),
+            ("stroke_max", 0.0005),
+            ("k_stop", 1e6),
+            ("c_stop", 500.0),
+            ("load_type", 2.0),
+            ("V_bat", 1.0),
+            ("L_coil", 0.01),
+        ],
+    ),
+];
+
 fn main() {
+    if std::env::args().any(|a| a == "--extensions") {
+        return extensions();
+    }
     let (path, origin, extracted) = library();
     let api = Api::load(&path);
     if let Some(dir) = extracted {
@@ -479,4 +542,55 @@ fn main() {
     let ratio = step_best / floor_best;
     let verdict = if ratio <= 3.0 { "met" } else { "NOT met" };
     println!("fmi2DoStep / floor = {ratio:.2} (target at most 3): {verdict}");
+}
+
+/// `-- --extensions`: whole 20-s runs at 1 ms with each extension case
+/// against the default model, best and median of 5.
+fn extensions() {
+    let (path, origin, extracted) = library();
+    let api = Api::load(&path);
+    if let Some(dir) = extracted {
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    let (guid, _) = guid_and_p_avg();
+    let callbacks = Callbacks {
+        logger: std::ptr::null(),
+        allocate_memory: Some(libc::calloc),
+        free_memory: Some(libc::free),
+        step_finished: std::ptr::null(),
+        component_environment: std::ptr::null_mut(),
+    };
+    println!("library: {} ({origin})", path.display());
+    let whole_run = |values: &[(&str, f64)]| {
+        time_per_op(5, 1, || {
+            let fmu = Fmu::new(&api, &guid, &callbacks);
+            for &(name, value) in values {
+                let vr = value_reference(name);
+                let status = if name == "load_type" {
+                    unsafe { (api.set_integer)(fmu.c, &vr, 1, &(value as c_int)) }
+                } else {
+                    unsafe { (api.set_real)(fmu.c, &vr, 1, &value) }
+                };
+                check(status, name);
+            }
+            fmu.initialize();
+            fmu.run(0, STEPS);
+        })
+    };
+    let (linear, median) = whole_run(&[]);
+    println!(
+        "{:<34} best {:>9.3} ms  median {:>9.3} ms",
+        "extensions off",
+        linear * 1e-6,
+        median * 1e-6
+    );
+    for (name, values) in EXTENSION_CASES {
+        let (best, median) = whole_run(values);
+        println!(
+            "{name:<34} best {:>9.3} ms  median {:>9.3} ms  {:>6.1}x off",
+            best * 1e-6,
+            median * 1e-6,
+            best / linear
+        );
+    }
 }
