@@ -93,7 +93,7 @@ macro_rules! suite {
             arguments::instantiate_arguments,
             arguments::capabilities_match_the_calls,
             configurations::declared_configurations_are_valid,
-            configurations::fmu_states_resume_bit_for_bit_in_every_configuration,
+            configurations::fmu_states_resume_in_every_configuration,
             no_alloc::the_counter_counts,
             no_alloc::do_step_allocates_nothing,
             no_alloc::get_and_set_allocate_nothing,
