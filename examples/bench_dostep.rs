@@ -19,6 +19,9 @@
 //! road of 500 cosines per track) and its Model Exchange right-hand side
 //! (14 states), of SkyhookController and of BallScrewStrut (inputs held).
 //! Measured, not asserted.
+//!
+//! With `-- --extensions`: whole 20-s runs with the opt-in extensions on, each
+//! case against the model with them off.
 
 use libc::{c_char, c_int, c_uint, c_void, size_t};
 use std::ffi::{CStr, CString};
@@ -490,7 +493,50 @@ fn guid_and_p_avg() -> (CString, u32) {
     (CString::new(guid).expect("GUID"), vr)
 }
 
+/// The extension cases timed as whole 20-s runs: those of
+/// physics/examples/bench_extended.rs, `load_type` the one Integer.
+const EXTENSION_CASES: [(&str, &[(&str, f64)]); 7] = [
+    ("viscous c_v = 50", &[("c_v", 50.0)]),
+    ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
+    (
+        "stops +-50 mm",
+        &[("stroke_max", 0.05), ("k_stop", 1e6), ("c_stop", 500.0)],
+    ),
+    ("12 V battery", &[("load_type", 2.0)]),
+    ("coil 0.01 H, battery", &[("L_coil", 0.01), ("load_type", 2.0)]),
+    (
+        "all together",
+        &[
+            ("F_c", 300.0),
+            ("F_s", 400.0),
+            ("c_v", 50.0),
+            ("stroke_max", 0.0015),
+            ("k_stop", 1e6),
+            ("c_stop", 500.0),
+            ("load_type", 2.0),
+            ("L_coil", 0.01),
+        ],
+    ),
+    (
+        "conformance 'all extensions on'",
+        &[
+            ("F_c", 300.0),
+            ("F_s", 400.0),
+            ("c_v", 50.0),
+            ("stroke_max", 0.0005),
+            ("k_stop", 1e6),
+            ("c_stop", 500.0),
+            ("load_type", 2.0),
+            ("V_bat", 1.0),
+            ("L_coil", 0.01),
+        ],
+    ),
+];
+
 fn main() {
+    if std::env::args().any(|a| a == "--extensions") {
+        return extensions();
+    }
     let (path, origin, extracted) = library();
     // The vehicle FMUs too, unless a library was given.
     let with_vehicle = std::env::args_os().nth(1).is_none();
@@ -686,4 +732,56 @@ fn main() {
     let ratio = step_best / floor_best;
     let verdict = if ratio <= 3.0 { "met" } else { "NOT met" };
     println!("fmi2DoStep / floor = {ratio:.2} (target at most 3): {verdict}");
+}
+
+/// `-- --extensions`: whole 20-s runs at 1 ms with each extension case
+/// against the default model, best and median of 5.
+fn extensions() {
+    let (path, origin, extracted) = library();
+    let api = Api::load(&path);
+    if let Some(dir) = extracted {
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    let (guid, _) = guid_and_p_avg();
+    let callbacks = Callbacks {
+        logger: std::ptr::null(),
+        allocate_memory: Some(libc::calloc),
+        free_memory: Some(libc::free),
+        step_finished: std::ptr::null(),
+        component_environment: std::ptr::null_mut(),
+    };
+    println!("library: {} ({origin})", path.display());
+    let description = Description::of("modelDescription/modelDescription.xml");
+    let whole_run = |values: &[(&str, f64)]| {
+        time_per_op(5, 1, || {
+            let fmu = Fmu::new(&api, &guid, &callbacks);
+            for &(name, value) in values {
+                let vr = description.vr(name);
+                let status = if name == "load_type" {
+                    unsafe { (api.set_integer)(fmu.c, &vr, 1, &(value as c_int)) }
+                } else {
+                    unsafe { (api.set_real)(fmu.c, &vr, 1, &value) }
+                };
+                check(status, name);
+            }
+            fmu.initialize();
+            fmu.run(0, STEPS);
+        })
+    };
+    let (linear, median) = whole_run(&[]);
+    println!(
+        "{:<34} best {:>9.3} ms  median {:>9.3} ms",
+        "extensions off",
+        linear * 1e-6,
+        median * 1e-6
+    );
+    for (name, values) in EXTENSION_CASES {
+        let (best, median) = whole_run(values);
+        println!(
+            "{name:<34} best {:>9.3} ms  median {:>9.3} ms  {:>6.1}x off",
+            best * 1e-6,
+            median * 1e-6,
+            best / linear
+        );
+    }
 }

@@ -33,7 +33,6 @@ const A1: usize = 8;
 const A2: usize = 9;
 
 type Mat = SMatrix<f64, N, N>;
-type Mat2 = SMatrix<f64, { 2 * N }, { 2 * N }>;
 type Vec10 = SMatrix<f64, N, 1>;
 type Row = SMatrix<f64, 1, N>;
 
@@ -230,7 +229,7 @@ struct Coefficients {
 }
 
 /// The extended BS-EHSA with its state, integrated regime by regime.
-#[derive(Clone, Debug, Serialize, Deserialize)]
+#[derive(Debug, Serialize, Deserialize)]
 pub struct ExtendedHarvester {
     pub params: Params,
     pub ext: Extensions,
@@ -248,17 +247,149 @@ pub struct ExtendedHarvester {
     pub energies: Energies,
     /// Regime switches since the start.
     pub switches: u64,
+    /// Derived data, rebuilt on demand: never serialized, and copied in
+    /// place (no allocation) when an FMU state is taken or restored.
     #[serde(skip)]
-    cache: Vec<((Regime, u64, u64), Piece)>,
+    cache: PieceCache,
+}
+
+impl Clone for ExtendedHarvester {
+    fn clone(&self) -> Self {
+        let mut to = Self::new(self.params, self.ext, self.r_load, self.time);
+        to.clone_from(self);
+        to
+    }
+
+    /// In place, the cache's filled slots only: what an FMU state update
+    /// does each time, with no allocation and no copy of empty storage.
+    fn clone_from(&mut self, source: &Self) {
+        let Self {
+            params,
+            ext,
+            r_load,
+            v_base,
+            a_base,
+            time,
+            z,
+            v,
+            current,
+            regime,
+            energies,
+            switches,
+            cache,
+        } = source;
+        (self.params, self.ext, self.r_load, self.v_base, self.a_base) = (*params, *ext, *r_load, *v_base, *a_base);
+        (self.time, self.z, self.v, self.current) = (*time, *z, *v, *current);
+        (self.regime, self.energies, self.switches) = (*regime, *energies, *switches);
+        self.cache.clone_from(cache);
+    }
 }
 
 /// One piece of a regime: its exponential and Gram matrices.
-#[derive(Clone, Debug)]
+#[derive(Clone, Copy, Debug)]
 struct Piece {
     phi: Mat,
     g_v: Mat,
     g_i: Mat,
     g_in: Mat,
+}
+
+/// A piece's key: its regime, its length and the load it was made for.
+type Key = (Regime, u64, u64);
+
+/// How many recurring pieces are kept: a step length and a scan length (and
+/// the rest of a step after a scan) for each regime a run visits, a few
+/// dozen with every extension on.
+const CACHE_CAPACITY: usize = 64;
+
+/// The recurring pieces, replaced round-robin once full. Its storage is
+/// taken once, at the first piece (or the first copy into it), for the full
+/// capacity: a step, or an FMU state taken or restored in place, allocates
+/// nothing after that.
+#[derive(Debug, Default)]
+struct PieceCache {
+    entries: Vec<(Key, Piece)>,
+    next: usize,
+}
+
+impl Clone for PieceCache {
+    fn clone(&self) -> Self {
+        let mut c = Self::default();
+        c.clone_from(self);
+        c
+    }
+
+    /// Copies the filled slots only, into storage of the full capacity.
+    fn clone_from(&mut self, source: &Self) {
+        if source.entries.is_empty() {
+            self.entries.clear();
+        } else {
+            self.reserve();
+            self.entries.clone_from(&source.entries);
+        }
+        self.next = source.next;
+    }
+}
+
+impl PieceCache {
+    fn reserve(&mut self) {
+        self.entries
+            .reserve_exact(CACHE_CAPACITY.saturating_sub(self.entries.len()));
+    }
+
+    fn find(&self, key: &Key) -> Option<usize> {
+        self.entries.iter().position(|(k, _)| k == key)
+    }
+
+    /// The slot `piece` is stored in under `key`.
+    fn insert(&mut self, key: Key, piece: Piece) -> usize {
+        if self.entries.len() < CACHE_CAPACITY {
+            self.reserve();
+            self.entries.push((key, piece));
+            return self.entries.len() - 1;
+        }
+        let slot = self.next;
+        self.entries[slot] = (key, piece);
+        self.next = (slot + 1) % CACHE_CAPACITY;
+        slot
+    }
+
+    fn piece(&self, slot: usize) -> &Piece {
+        &self.entries[slot].1
+    }
+}
+
+/// The most exits a regime has: two each for sticking (break away either
+/// way), the stops (hit either side, or leave and clip) and the bridge.
+const MAX_EXITS: usize = 6;
+
+/// A regime's exits with their rows, in fixed storage.
+#[derive(Clone, Copy, Debug)]
+struct Exits {
+    rows: [(Exit, Row); MAX_EXITS],
+    len: usize,
+}
+
+impl Exits {
+    fn new() -> Self {
+        Self {
+            rows: [(Exit::Halt, Row::zeros()); MAX_EXITS],
+            len: 0,
+        }
+    }
+
+    fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    fn push(&mut self, exit: (Exit, Row)) {
+        self.rows[self.len] = exit;
+        self.len += 1;
+    }
+
+    fn iter(&self) -> std::slice::Iter<'_, (Exit, Row)> {
+        self.rows[..self.len].iter()
+    }
 }
 
 /// A boundary of a regime: leave when `g . xi > 0`.
@@ -301,7 +432,7 @@ impl ExtendedHarvester {
             },
             energies: Energies::default(),
             switches: 0,
-            cache: Vec::new(),
+            cache: PieceCache::default(),
         };
         h.regime = h.classify(&h.xi());
         h
@@ -425,7 +556,7 @@ impl ExtendedHarvester {
     }
 
     /// Every exit of `regime` with its row `g` (leave when `g . xi > 0`).
-    fn exit_rows(&self, c: &Coefficients, regime: Regime, out: &mut Vec<(Exit, Row)>) {
+    fn exit_rows(&self, c: &Coefficients, regime: Regime, out: &mut Exits) {
         out.clear();
         if self.ext.f_s > 0.0 {
             if regime.slide == 0 {
@@ -633,19 +764,21 @@ impl ExtendedHarvester {
         ]
     }
 
-    /// `integral v^2`, `integral I^2` (the state's; with an inductance) and
-    /// the base's work over `tau` from `xi`.
-    fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> [f64; 3] {
-        self.forms(c, regime)
-            .map(|q| (xi.transpose() * van_loan(m, &q, tau).1 * xi)[0])
+    /// `exp(M tau)` and `integral v^2`, `integral I^2` (the state's; with an
+    /// inductance) and the base's work over `tau` from `xi`, with one Van
+    /// Loan exponential: the moments `W = integral xi xi^T` of the
+    /// trajectory, whose trace against each form is its integral.
+    fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> (Mat, [f64; 3]) {
+        let (phi_t, w) = van_loan(&m.transpose(), &(xi * xi.transpose()), tau);
+        let integrals = self.forms(c, regime).map(|q| q.component_mul(&w).sum());
+        (phi_t.transpose(), integrals)
     }
 
-    /// `exp(M tau)` and the Gram matrices of the forms in `regime`, from the
-    /// cache for the recurring lengths (the step and the scan).
-    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64, recurring: bool) -> Piece {
+    /// The cache slot of the piece of `regime` of length `tau`, made if new.
+    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64) -> usize {
         let key = (regime, tau.to_bits(), self.r_load.to_bits());
-        if let Some((_, p)) = self.cache.iter().find(|(k, _)| *k == key) {
-            return p.clone();
+        if let Some(slot) = self.cache.find(&key) {
+            return slot;
         }
         let [q_v, q_i, q_in] = self.forms(c, regime);
         let (phi, g_v) = van_loan(m, &q_v, tau);
@@ -655,16 +788,7 @@ impl ExtendedHarvester {
             Mat::zeros()
         };
         let (_, g_in) = van_loan(m, &q_in, tau);
-        let p = Piece { phi, g_v, g_i, g_in };
-        if !recurring {
-            // The rest of a step after a switch: not seen again.
-            return p;
-        }
-        if self.cache.len() >= 32 {
-            self.cache.remove(0);
-        }
-        self.cache.push((key, p.clone()));
-        p
+        self.cache.insert(key, Piece { phi, g_v, g_i, g_in })
     }
 
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
@@ -672,7 +796,7 @@ impl ExtendedHarvester {
     pub fn step(&mut self, h: f64) {
         let c = self.coefficients();
         let mut xi = self.xi();
-        let mut rows = Vec::with_capacity(6);
+        let mut rows = Exits::new();
         let mut remaining = h;
         let mut switched = false;
         // Bounded by the pieces of a step: a scan length or a switch each.
@@ -682,13 +806,20 @@ impl ExtendedHarvester {
             self.exit_rows(&c, regime, &mut rows);
             let scan = scan_length(&m);
             let length = remaining.min(scan);
-            // Before a switch the lengths recur step after step; after one, not.
-            let piece = self.piece(&c, &m, regime, length, length == scan || !switched);
-            let end = piece.phi * xi;
+            // Before a switch the lengths recur step after step; after one,
+            // not: the rest of such a step is taken with its moments.
+            let (end, integrals) = if length == scan || !switched {
+                let slot = self.piece(&c, &m, regime, length);
+                let piece = self.cache.piece(slot);
+                let quadratic = |g: &Mat| (g * xi).dot(&xi);
+                let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in)];
+                (piece.phi * xi, integrals)
+            } else {
+                let (phi, integrals) = self.integrals(&c, &m, regime, &xi, length);
+                (phi * xi, integrals)
+            };
             let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
             if !outside(&end) {
-                let quadratic = |g: &Mat| (xi.transpose() * g * xi)[0];
-                let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in)];
                 self.accumulate(&c, &xi, &end, length, integrals);
                 xi = end;
                 remaining -= length;
@@ -704,7 +835,7 @@ impl ExtendedHarvester {
                     })
                     .min_by(|a, b| a.1.total_cmp(&b.1))
                     .expect("an exit crossed");
-                let integrals = self.integrals(&c, &m, regime, &xi, hi);
+                let (_, integrals) = self.integrals(&c, &m, regime, &xi, hi);
                 self.accumulate(&c, &xi, &at_hi, hi, integrals);
                 xi = at_hi;
                 remaining -= hi;
@@ -861,25 +992,33 @@ fn exp(m: &Mat, h: f64) -> Mat {
 }
 
 /// `exp(M tau)` and `G = integral_0^tau exp(M s)^T Q exp(M s) ds`, so that
-/// `integral xi^T Q xi = xi0^T G xi0`, by Van Loan's block exponential taken
-/// on a short step and doubled back up.
+/// `integral xi^T Q xi = xi0^T G xi0`, by Van Loan's block exponential
+/// `exp([[-M^T, Q], [0, M]] h0) = [[., G1], [0, exp(M h0)]]`, `G = exp(M h0)^T G1`,
+/// taken on a short step `h0` (`|M h0| <= 1/4`) and doubled back up. The
+/// exponential is its Taylor series to degree 14 (the next term is below
+/// 1e-17 of `|Q| h0`), evaluated by Horner's rule on the two blocks needed
+/// only: a third of the work of the dense 20 x 20 exponential.
 fn van_loan(m: &Mat, q: &Mat, tau: f64) -> (Mat, Mat) {
+    const DEGREE: usize = 14;
     let norm = (0..N)
         .map(|i| m.row(i).iter().map(|x| x.abs()).sum::<f64>())
         .fold(0.0, f64::max);
     let mut doublings = 0;
     let mut h0 = tau;
-    while norm * h0 > 0.5 && doublings < 200 {
+    while norm * h0 > 0.25 && doublings < 200 {
         h0 *= 0.5;
         doublings += 1;
     }
-    let mut block = Mat2::zeros();
-    block.fixed_view_mut::<N, N>(0, 0).copy_from(&(-m.transpose() * h0));
-    block.fixed_view_mut::<N, N>(0, N).copy_from(&(q * h0));
-    block.fixed_view_mut::<N, N>(N, N).copy_from(&(m * h0));
-    let e = block.exp();
-    let mut phi: Mat = e.fixed_view::<N, N>(N, N).into_owned();
-    let mut gram: Mat = phi.transpose() * e.fixed_view::<N, N>(0, N);
+    let (p, qh, r) = (-m.transpose() * h0, q * h0, m * h0);
+    // T <- I + C T / k, C = [[p, qh], [0, r]], T = [[., b], [0, d]].
+    let (mut b, mut d) = (Mat::zeros(), Mat::identity());
+    for k in (1..=DEGREE).rev() {
+        let inv = 1.0 / k as f64;
+        b = (p * b + qh * d) * inv;
+        d = r * d * inv + Mat::identity();
+    }
+    let mut phi = d;
+    let mut gram: Mat = phi.transpose() * b;
     for _ in 0..doublings {
         gram += phi.transpose() * gram * phi;
         phi *= phi;
