@@ -607,11 +607,21 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
-        self.model.exit_initialization()?;
-        if self.interface == Interface::ModelExchange {
-            self.model.check_model_exchange()?;
+        // A refused call changes nothing, whatever the model's set-up did
+        // before a later check refused it (once per run: the copy may allocate).
+        let before = self.model.clone();
+        let checked = self.model.exit_initialization().and_then(|()| {
+            if self.interface == Interface::ModelExchange {
+                self.model.check_model_exchange()?;
+            }
+            Ok(())
+        });
+        if let Err(message) = checked {
+            self.model = before;
+            return Err(message.into());
         }
         if let Some((name, x)) = self.first_non_finite() {
+            self.model = before;
             return Err(not_finite(name, x));
         }
         // FMI 3.0 Co-Simulation: Step Mode (StepComplete) unless the importer
