@@ -618,7 +618,7 @@ impl<M: Model> Instance<M> {
         });
         if let Err(message) = checked {
             self.model = before;
-            return Err(message.into());
+            return Err(message);
         }
         if let Some((name, x)) = self.first_non_finite() {
             self.model = before;
