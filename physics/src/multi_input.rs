@@ -254,15 +254,27 @@ pub const MAX_COORDINATES: usize = 32;
 
 impl MultiInputSystem {
     /// Needs an invertible mass matrix of at most [`MAX_COORDINATES`] rows;
-    /// the stiffness may be singular.
+    /// the stiffness may be singular. Panics otherwise: see [`Self::try_new`].
     pub fn new(m: &MultiInput) -> Self {
+        Self::try_new(m).unwrap_or_else(|why| panic!("{why}"))
+    }
+
+    /// As [`Self::new`], or why not: a mass matrix that is singular in
+    /// floating point, or matrices whose equations overflow (parameters
+    /// each valid alone can still combine so, e.g. a tiny mass under a
+    /// huge stiffness).
+    pub fn try_new(m: &MultiInput) -> Result<Self, String> {
         let mass = matrix(&m.mass);
         let damping = matrix(&m.damping);
         let stiffness = matrix(&m.stiffness);
         let n = mass.nrows();
         assert!(n <= MAX_COORDINATES, "{n} coordinates, at most {MAX_COORDINATES}");
         let nf = m.forces.len();
-        let mass_inv = mass.clone().try_inverse().expect("invertible mass matrix");
+        let mass_inv = mass
+            .clone()
+            .try_inverse()
+            .filter(|inverse| inverse.iter().all(|x| x.is_finite()))
+            .ok_or("the mass matrix is not invertible in floating point")?;
         let b_f = DMatrix::from_fn(n, nf, |i, j| m.forces[j][i]);
         let channels: Vec<_> = m
             .channels
@@ -361,7 +373,10 @@ impl MultiInputSystem {
             .column_iter()
             .map(|c| c.iter().map(|x| x.abs()).sum::<f64>())
             .fold(0.0, f64::max);
-        Self {
+        if !norm1.is_finite() {
+            return Err("the equations of motion overflow (M^-1 K, M^-1 C or the road's gains)".into());
+        }
+        Ok(Self {
             derived: Arc::new(Derived {
                 n,
                 forces: nf,
@@ -377,7 +392,7 @@ impl MultiInputSystem {
                 edges,
             }),
             work: Workspace::default(),
-        }
+        })
     }
 
     /// The number `n` of coordinates (the state `[q, q']` has `2 n`).

@@ -1081,14 +1081,25 @@ pub struct FullCarRide {
     x: [f64; 2 * DOF],
     time: f64,
     start_time: f64,
+    /// Built from the parameters when first needed; why not, if they make
+    /// no solvable system (each valid alone, they can still combine so).
     #[serde(skip)]
-    system: OnceCell<MultiInputSystem>,
+    system: OnceCell<Result<MultiInputSystem, String>>,
 }
 
 impl FullCarRide {
-    fn system(&self) -> &MultiInputSystem {
+    fn built(&self) -> Result<&MultiInputSystem, &str> {
         self.system
-            .get_or_init(|| MultiInputSystem::new(&self.settings.car.system(self.settings.roads())))
+            .get_or_init(|| MultiInputSystem::try_new(&self.settings.car.system(self.settings.roads())))
+            .as_ref()
+            .map_err(String::as_str)
+    }
+
+    /// The system, where the parameters were checked to make one (at the
+    /// end of initialization and on a restored state).
+    fn system(&self) -> &MultiInputSystem {
+        self.built()
+            .expect("checked at fmi2ExitInitializationMode and on restore")
     }
 
     fn parameters_changed(&mut self) {
@@ -1097,7 +1108,14 @@ impl FullCarRide {
     }
 
     fn snapshot(&self) -> Snapshot {
-        let system = self.system();
+        let Ok(system) = self.built() else {
+            // In Initialization Mode, before the check: the outputs are NaN,
+            // which the framework refuses to return, naming them.
+            return Snapshot {
+                roads: [(f64::NAN, f64::NAN); 4],
+                acceleration: [f64::NAN; DOF],
+            };
+        };
         let roads = std::array::from_fn(|i| system.road(i).at(self.time));
         let mut acceleration = [0.0; DOF];
         system.acceleration_into(&self.x, self.time, &self.force, &mut acceleration);
@@ -1227,7 +1245,10 @@ impl FullCarRide {
                 _ => parameters = true,
             }
         }
-        let system = self.system();
+        let Ok(system) = self.built() else {
+            out.fill(f64::NAN);
+            return;
+        };
         let mut dacc = [0.0; DOF];
         system.acceleration_response_into(&dx, &df, &mut dacc);
         for (&unknown, value) in unknowns.iter().zip(out.iter_mut()) {
@@ -1313,8 +1334,11 @@ impl Model for FullCarRide {
         if self.settings.road == ROAD_ISO8608 && n_min >= n_max {
             return Err(format!("iso_n_min = {n_min} must be below iso_n_max = {n_max}"));
         }
-        let _ = self.system();
-        Ok(())
+        self.built().map(|_| ()).map_err(|why| {
+            format!(
+                "the body's and wheels' masses and inertias, the struts' inertances, stiffnesses and dampings: {why}"
+            )
+        })
     }
 
     fn start(&mut self, start_time: f64) {
@@ -1328,17 +1352,15 @@ impl Model for FullCarRide {
     }
 
     fn do_step(&mut self, time: f64, step: f64) -> Step {
-        self.system();
         let forces: [LinearForce; 4] = std::array::from_fn(|i| LinearForce {
             f0: self.force[i],
             f1: self.force_rate[i],
             t0: time,
         });
         let mut x = self.x;
-        self.system
-            .get_mut()
-            .expect("built above")
-            .step_slice(&mut x, time, step, &forces);
+        self.system();
+        let system = self.system.get_mut().and_then(|s| s.as_mut().ok());
+        system.expect("built above").step_slice(&mut x, time, step, &forces);
         self.x = x;
         for i in 0..4 {
             self.force[i] += self.force_rate[i] * step;
@@ -1364,6 +1386,19 @@ impl Model for FullCarRide {
             return Err("the state's ISO 8608 band is empty".into());
         }
         Ok(())
+    }
+
+    fn check_restored(&self) -> Result<(), String> {
+        self.check_state()?;
+        self.built()
+            .map(|_| ())
+            .map_err(|why| format!("the state's parameters: {why}"))
+    }
+
+    fn derivatives_refused(&self) -> Option<&'static str> {
+        self.built()
+            .is_err()
+            .then_some("the parameters make no solvable system (fmi2ExitInitializationMode says why)")
     }
 
     const INPUT_DERIVATIVES: Option<InputDerivatives<Self>> = Some(InputDerivatives {

@@ -408,3 +408,34 @@ fn a_run_started_from_the_state_of_another_continues_it() {
         }
     }
 }
+
+/// Parameters each valid alone can still make no solvable system: a body of
+/// 1e-310 kg (subnormal) has no finite inverse mass. Initialization must
+/// refuse them, naming them; the outputs read before that are refused, not
+/// NaN.
+#[test]
+fn parameters_that_make_no_solvable_system_are_refused_at_the_end_of_initialization() {
+    let log = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+    let sink = log.clone();
+    let guid = fmu_framework::xml::guid::<FullCarRide>().unwrap();
+    let mut fmu = Instance::<FullCarRide>::new(
+        "car",
+        guid,
+        Interface::CoSimulation,
+        Box::new(move |_, _, m| sink.lock().unwrap().push(m.to_owned())),
+        false,
+    );
+    fmu.set_real(&[vr("m_s")], &[1e-310]).unwrap();
+    fmu.run(Call::EnterInitializationMode, |f| f.enter_initialization_mode())
+        .unwrap();
+    let mut heave = [0.0];
+    let read = fmu.get_real(&[vr("a_body_fl")], &mut heave);
+    assert!(read.is_err(), "a non-finite output was returned: {heave:?}");
+    fmu.run(Call::ExitInitializationMode, |f| f.exit_initialization_mode())
+        .expect_err("a body of 1e-310 kg was accepted");
+    let message = log.lock().unwrap().last().cloned().unwrap_or_default();
+    assert!(
+        message.contains("masses") && message.contains("not invertible"),
+        "{message}"
+    );
+}
