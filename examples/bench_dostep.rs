@@ -23,6 +23,7 @@
 //! With `-- --extensions`: whole 20-s runs with the opt-in extensions on, each
 //! case against the model with them off.
 
+use fmu_framework::Model;
 use libc::{c_char, c_int, c_uint, c_void, size_t};
 use std::ffi::{CStr, CString};
 use std::hint::black_box;
@@ -385,8 +386,9 @@ fn time_steps(fmu: &Fmu) -> (f64, f64) {
 }
 
 /// One Model Exchange right-hand side of an initialized ME instance with
-/// `N` states, as in the BallScrewEHSA row (forward Euler keeps them moving).
-fn time_rhs<const N: usize>(api: &Api, me: &Fmu) -> (f64, f64) {
+/// `N` states, as an integrator evaluates it (forward Euler keeps them
+/// moving), in `repetitions` batches of `batch`.
+fn time_rhs<const N: usize>(api: &Api, me: &Fmu, repetitions: usize, batch: usize) -> (f64, f64) {
     let mut info = EventInfo::default();
     unsafe {
         check((api.new_discrete_states)(me.c, &mut info), "fmi2NewDiscreteStates");
@@ -397,8 +399,8 @@ fn time_rhs<const N: usize>(api: &Api, me: &Fmu) -> (f64, f64) {
         unsafe { (api.get_continuous_states)(me.c, x.as_mut_ptr(), N) },
         "fmi2GetContinuousStates",
     );
-    let timing = time_per_op(VEHICLE_REPETITIONS, VEHICLE_BATCH, || {
-        for _ in 0..VEHICLE_BATCH {
+    let timing = time_per_op(repetitions, batch, || {
+        for _ in 0..batch {
             unsafe {
                 check((api.set_time)(me.c, t), "fmi2SetTime");
                 check(
@@ -445,7 +447,7 @@ fn vehicle_rows(callbacks: &Callbacks) -> Vec<(String, f64, f64)> {
         rows.push((format!("FullCarRide fmi2DoStep, 1 ms, {road}"), best, median));
         let me = Fmu::of_type(&car, &car_md.guid, callbacks, MODEL_EXCHANGE);
         me.initialize_with(&car_md, &forces, integers);
-        let (best, median) = time_rhs::<14>(&car, &me);
+        let (best, median) = time_rhs::<14>(&car, &me, VEHICLE_REPETITIONS, VEHICLE_BATCH);
         rows.push((format!("FullCarRide ME right-hand side, {road}"), best, median));
     }
 
@@ -495,7 +497,7 @@ fn guid_and_p_avg() -> (CString, u32) {
 
 /// The extension cases timed as whole 20-s runs: those of
 /// physics/examples/bench_extended.rs, `load_type` the one Integer.
-const EXTENSION_CASES: [(&str, &[(&str, f64)]); 7] = [
+const EXTENSION_CASES: [(&str, &[(&str, f64)]); 6] = [
     ("viscous c_v = 50", &[("c_v", 50.0)]),
     ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
     (
@@ -514,20 +516,6 @@ const EXTENSION_CASES: [(&str, &[(&str, f64)]); 7] = [
             ("k_stop", 1e6),
             ("c_stop", 500.0),
             ("load_type", 2.0),
-            ("L_coil", 0.01),
-        ],
-    ),
-    (
-        "conformance 'all extensions on'",
-        &[
-            ("F_c", 300.0),
-            ("F_s", 400.0),
-            ("c_v", 50.0),
-            ("stroke_max", 0.0005),
-            ("k_stop", 1e6),
-            ("c_stop", 500.0),
-            ("load_type", 2.0),
-            ("V_bat", 1.0),
             ("L_coil", 0.01),
         ],
     ),
@@ -642,39 +630,11 @@ fn main() {
         }
     });
 
-    // One Model Exchange right-hand side, as an integrator evaluates it (the
-    // four states of z, v, E_load, E_int; forward Euler keeps them moving).
+    // One Model Exchange right-hand side (the four states of z, v, E_load,
+    // E_int).
     let me = Fmu::of_type(&api, &guid, &callbacks, MODEL_EXCHANGE);
     me.initialize();
-    let mut info = EventInfo::default();
-    unsafe {
-        check((api.new_discrete_states)(me.c, &mut info), "fmi2NewDiscreteStates");
-        check((api.enter_continuous_time_mode)(me.c), "fmi2EnterContinuousTimeMode");
-    }
-    const NX: usize = 4;
-    let (mut x, mut dx, mut t) = ([0.0; NX], [0.0; NX], 0.0);
-    check(
-        unsafe { (api.get_continuous_states)(me.c, x.as_mut_ptr(), NX) },
-        "fmi2GetContinuousStates",
-    );
-    const EVALUATIONS: usize = 20_000;
-    let (rhs_best, rhs_median) = time_per_op(25, EVALUATIONS, || {
-        for _ in 0..EVALUATIONS {
-            unsafe {
-                check((api.set_time)(me.c, t), "fmi2SetTime");
-                check(
-                    (api.set_continuous_states)(me.c, x.as_ptr(), NX),
-                    "fmi2SetContinuousStates",
-                );
-                check((api.get_derivatives)(me.c, dx.as_mut_ptr(), NX), "fmi2GetDerivatives");
-            }
-            for (x, d) in x.iter_mut().zip(&dx) {
-                *x += 1e-5 * d;
-            }
-            t += 1e-5;
-        }
-    });
-    black_box(x);
+    let (rhs_best, rhs_median) = time_rhs::<4>(&api, &me, 25, 20_000);
     drop(me);
 
     let vehicle = if with_vehicle {
@@ -770,15 +730,20 @@ fn extensions() {
     };
     let (linear, median) = whole_run(&[]);
     println!(
-        "{:<34} best {:>9.3} ms  median {:>9.3} ms",
+        "{:<52} best {:>9.3} ms  median {:>9.3} ms",
         "extensions off",
         linear * 1e-6,
         median * 1e-6
     );
-    for (name, values) in EXTENSION_CASES {
+    // And the configurations the conformance suite runs, as the model declares them.
+    let declared = <ballscrew_ehsa::ExportedModel as Model>::CONFIGURATIONS
+        .iter()
+        .map(|c| (format!("conformance '{}'", c.name), c.values));
+    let cases = EXTENSION_CASES.iter().map(|&(name, values)| (name.to_owned(), values));
+    for (name, values) in cases.chain(declared) {
         let (best, median) = whole_run(values);
         println!(
-            "{name:<34} best {:>9.3} ms  median {:>9.3} ms  {:>6.1}x off",
+            "{name:<52} best {:>9.3} ms  median {:>9.3} ms  {:>6.1}x off",
             best * 1e-6,
             median * 1e-6,
             best / linear
