@@ -478,6 +478,29 @@ fn vehicle_rows(callbacks: &Callbacks) -> Vec<(String, f64, f64)> {
     rows
 }
 
+/// BallScrewEHSA's library (see [`library`]), loaded and said which.
+fn load_library() -> Api {
+    let (path, origin, extracted) = library();
+    let api = Api::load(&path);
+    if let Some(dir) = extracted {
+        // Loaded: the mapping outlives the file.
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    println!("library: {} ({origin})", path.display());
+    api
+}
+
+/// calloc and free, no logger: nothing is printed while timing.
+fn callbacks() -> Callbacks {
+    Callbacks {
+        logger: std::ptr::null(),
+        allocate_memory: Some(libc::calloc),
+        free_memory: Some(libc::free),
+        step_finished: std::ptr::null(),
+        component_environment: std::ptr::null_mut(),
+    }
+}
+
 /// The GUID and the value reference of P_avg from the committed model description.
 fn guid_and_p_avg() -> (CString, u32) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
@@ -525,23 +548,11 @@ fn main() {
     if std::env::args().any(|a| a == "--extensions") {
         return extensions();
     }
-    let (path, origin, extracted) = library();
+    let api = load_library();
     // The vehicle FMUs too, unless a library was given.
     let with_vehicle = std::env::args_os().nth(1).is_none();
-    let api = Api::load(&path);
-    if let Some(dir) = extracted {
-        // Loaded: the mapping outlives the file.
-        let _ = std::fs::remove_dir_all(dir);
-    }
     let (guid, p_avg_vr) = guid_and_p_avg();
-    let callbacks = Callbacks {
-        logger: std::ptr::null(),
-        allocate_memory: Some(libc::calloc),
-        free_memory: Some(libc::free),
-        step_finished: std::ptr::null(),
-        component_environment: std::ptr::null_mut(),
-    };
-    println!("library: {} ({origin})", path.display());
+    let callbacks = callbacks();
 
     // A whole run: instantiate, set up, initialize, 20000 steps, P_avg, free.
     let mut p_avg = f64::NAN;
@@ -697,20 +708,9 @@ fn main() {
 /// `-- --extensions`: whole 20-s runs at 1 ms with each extension case
 /// against the default model, best and median of 5.
 fn extensions() {
-    let (path, origin, extracted) = library();
-    let api = Api::load(&path);
-    if let Some(dir) = extracted {
-        let _ = std::fs::remove_dir_all(dir);
-    }
+    let api = load_library();
     let (guid, _) = guid_and_p_avg();
-    let callbacks = Callbacks {
-        logger: std::ptr::null(),
-        allocate_memory: Some(libc::calloc),
-        free_memory: Some(libc::free),
-        step_finished: std::ptr::null(),
-        component_environment: std::ptr::null_mut(),
-    };
-    println!("library: {} ({origin})", path.display());
+    let callbacks = callbacks();
     let description = Description::of("modelDescription/modelDescription.xml");
     let whole_run = |values: &[(&str, f64)]| {
         time_per_op(5, 1, || {
