@@ -21,6 +21,11 @@ if [ $# -gt 0 ]; then
     exit 2
 fi
 
+# Line tables rather than full debug info in the dev and test builds (cargo
+# test, the examples pytest runs): backtraces keep file and line, and linking
+# the 43 test binaries takes less time.
+export CARGO_PROFILE_DEV_DEBUG=line-tables-only
+
 names=() statuses=() details=() times=()
 total=12
 index=0

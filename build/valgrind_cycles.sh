@@ -16,12 +16,12 @@
 # How many cycles under valgrind: memcheck reports every block still lost at
 # exit, so a leak of any single cycle shows after that cycle; more cycles only
 # repeat the same path (the first load, then the loads after an unload). The
-# default of 20 runs that repeated path 19 times per FMU; the growth over many
+# default of 5 runs that repeated path 4 times per FMU; the growth over many
 # cycles is phase (a)'s job (1000 cycles, exact heap counts).
 #
 # Timing (2 cores, shared): under valgrind a cycle costs 0.4-0.65 s per FMU,
 # as the code is translated again after each unload: the 12 FMUs of the
-# workspace (6 FMI 2.0, 6 FMI 3.0) x 20 cycles take about 3 min. Phase (a)
+# workspace (6 FMI 2.0, 6 FMI 3.0) x 20 cycles took 104 s, x 5 about 30 s. Phase (a)
 # takes a few seconds.
 #
 # The full run under valgrind, 1000 cycles per FMU: measured 1415 s (23.6 min)
@@ -33,7 +33,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 CYCLES=${LEAK_CYCLES:-1000}
-VALGRIND_CYCLES=${VALGRIND_CYCLES:-20}
+VALGRIND_CYCLES=${VALGRIND_CYCLES:-5}
 VALGRIND=${VALGRIND:-valgrind}
 LOGS=target/valgrind_cycles
 BIN=target/release/dlopen_cycles

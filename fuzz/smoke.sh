@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Fuzz smoke run for CI: every libFuzzer target that `cargo fuzz list` names
 # (one per model crate, named after it: fuzz/fuzz_targets/<crate>.rs) for a
-# few seconds on one core (FUZZ_SECONDS, default 15), seeded with its model's
-# regression inputs. Prints one line per target on stdout. libFuzzer's output
+# few seconds on one core (FUZZ_SECONDS, default 15), FUZZ_JOBS (default 2)
+# at a time, seeded with its model's regression inputs. Prints one line per
+# target on stdout. libFuzzer's output
 # goes to fuzz/artifacts/<target>/smoke.log (the build's to
 # fuzz/artifacts/smoke-build.log) and is printed, on stderr, only on failure.
 #
@@ -66,17 +67,20 @@ if ! targets="$(cargo +nightly fuzz list)" || [ -z "$targets" ]; then
     echo "fuzz smoke: FAILED, \`cargo fuzz list\` names no target"
     exit 1
 fi
-failed=0
-for target in $targets; do
+# fuzz_one TARGET: one target's run; its line goes to artifacts/TARGET/smoke.result,
+# its status is the run's.
+fuzz_one() {
+    local target="$1" model seeds function byte file log status runs finding
+    local result="artifacts/$target/smoke.result"
+    mkdir -p "artifacts/$target"
     if ! model="$(model_of "$target")"; then
-        echo "fuzz smoke: $target: FAILED, no modelIdentifier for it in model_of in fuzz/smoke.sh"
-        failed=1
-        continue
+        echo "fuzz smoke: $target: FAILED, no modelIdentifier for it in model_of in fuzz/smoke.sh" >"$result"
+        return 1
     fi
     # The regressions, with the byte that picks their function.
     seeds="target/smoke-seeds/$target"
     rm -rf "$seeds"
-    mkdir -p "$seeds" "corpus/$target" "artifacts/$target"
+    mkdir -p "$seeds" "corpus/$target"
     for function in deserialize_state call_sequence fmi3_call_sequence; do
         case "$function" in
             deserialize_state) byte='\000' ;;
@@ -94,11 +98,31 @@ for target in $targets; do
     status=$?
     runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)"
     if [ "$status" = 0 ]; then
-        echo "fuzz smoke: $target: ${runs:-?} runs in $seconds s, no finding"
+        echo "fuzz smoke: $target: ${runs:-?} runs in $seconds s, no finding" >"$result"
     else
         finding="$(sed -n 's/.*Test unit written to //p' "$log" | tail -n 1)"
-        echo "fuzz smoke: $target: FAILED (exit $status) after ${runs:-?} runs${finding:+, input $finding}; log fuzz/$log:"
-        cat "$log" >&2
+        echo "fuzz smoke: $target: FAILED (exit $status) after ${runs:-?} runs${finding:+, input $finding}; log fuzz/$log:" >"$result"
+    fi
+    return "$status"
+}
+
+# libFuzzer runs on one core: FUZZ_JOBS (default 2, the machines' cores) targets at a time.
+# The lines come in the targets' order once all have run.
+jobs="${FUZZ_JOBS:-2}"
+for target in $targets; do
+    rm -f "artifacts/$target/smoke.result"
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    fuzz_one "$target" &
+done
+wait
+failed=0
+for target in $targets; do
+    result="artifacts/$target/smoke.result"
+    if [ -f "$result" ] && grep -q ', no finding$' "$result"; then
+        cat "$result"
+    else
+        [ -f "$result" ] && cat "$result" || echo "fuzz smoke: $target: FAILED, it left no result"
+        [ -f "artifacts/$target/smoke.log" ] && cat "artifacts/$target/smoke.log" >&2
         failed=1
     fi
 done

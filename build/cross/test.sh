@@ -123,22 +123,42 @@ EOF
 # The test suites: fmu-packager is a host program (it builds and loads this
 # machine's binaries); examples and doctests are left to the linux64 run.
 # Without debug info, and incremental compilation off, as CI builds once.
+# The packager binary `cargo fmu` built is run as it is: through `cargo fmu`
+# these settings would rebuild it and its dependencies for each platform
+# (2.9 min in all, at opt-level 1 for aarch64).
+cargo build --quiet -p fmu-packager || fail "cargo build -p fmu-packager"
+packager="$target_dir/debug/fmu-packager"
 export CARGO_INCREMENTAL=0 CARGO_PROFILE_DEV_DEBUG=0
 for platform in "${runnable[@]}"; do
     # Unoptimised code runs at full speed under wine; under qemu-user it made
     # the suites take 9 minutes, and opt-level 1 takes one.
     level=0
     exclude=(--exclude fmu-packager)
+    extra=()
     if [ "$platform" = aarch64-linux ]; then
         level="${CROSS_TEST_OPT_LEVEL:-1}"
         # tests/importer's fmu-runner (crates.io, 0.4.4) predates FMI 2.0.4:
         # on aarch64 it opens binaries/linux64 (x86_64), not aarch64-linux.
         # The C harness below loads the aarch64-linux binary of the FMU.
         exclude+=(--exclude fmu-importer-tests)
+        # The physics crate's unit tests (the solvers' internals) and its
+        # allocation test took 98 s of the 195 s under qemu; they run on
+        # linux64 and win64. Here its closed-form tests (physics/tests/
+        # physics.rs) run, beside every FMU's conformance suite and the
+        # C harness's bit-for-bit P_avg.
+        exclude+=(--exclude ehsa_physics)
+        extra=(-p ehsa_physics --test physics)
     fi
     log="$work/test-$platform.log"
-    CARGO_PROFILE_DEV_OPT_LEVEL=$level timed "cargo test on $platform (opt-level $level)" "$log" \
-        cargo fmu --platforms "$platform" --cargo test --tests --no-fail-fast --workspace "${exclude[@]}"
+    : >"$log"
+    for selection in "--tests --workspace ${exclude[*]}" "${extra[*]}"; do
+        [ -n "$selection" ] || continue
+        # (word splitting of the selection is meant)
+        # shellcheck disable=SC2086
+        CARGO_PROFILE_DEV_OPT_LEVEL=$level timed "cargo test on $platform (opt-level $level): ${selection}" "$log.part" \
+            "$packager" --platforms "$platform" --cargo test --no-fail-fast $selection
+        cat "$log.part" >>"$log"
+    done
     passed=$(awk '/^test result:/ { p += $4 } END { print p + 0 }' "$log")
     failed=$(awk '/^test result:/ { f += $6 } END { print f + 0 }' "$log")
     suites=$(grep -c '^test result:' "$log" || true)

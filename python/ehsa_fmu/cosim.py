@@ -20,12 +20,11 @@ Two masters over the same two FMUs, and the exact monolithic reference:
 """
 
 import os
-import subprocess
 import tempfile
 
 import numpy as np
 
-from . import paths
+from . import paths, rust_examples
 from .fmu import FmuInstance, unique_name
 
 ROOT = str(paths.ROOT)
@@ -190,11 +189,7 @@ def reference(t_end, dt, ehsa_start=EHSA_START, wheel_start=BUMP):
     with tempfile.NamedTemporaryFile(suffix=".csv", delete=False) as f:
         out = f.name
     try:
-        subprocess.run(
-            ["cargo", "run", "--quiet", "--release", "--example", "quarter_car_reference", "--", *args, f"out={out}"],
-            cwd=ROOT,
-            check=True,
-        )
+        rust_examples.run("quarter_car_reference", [*args, f"out={out}"])
         data = np.genfromtxt(out, delimiter=",", names=True)
     finally:
         os.remove(out)

@@ -7,12 +7,11 @@ Sect. 10).
 """
 
 import os
-import subprocess
 import tempfile
 
 import numpy as np
 
-from . import paths
+from . import rust_examples
 
 CORNERS = ["fl", "fr", "rl", "rr"]
 
@@ -24,11 +23,7 @@ def reference(t_end, dt, **options):
     with tempfile.NamedTemporaryFile(suffix=".csv", delete=False) as f:
         out = f.name
     try:
-        subprocess.run(
-            ["cargo", "run", "--quiet", "--release", "--example", "full_car_reference", "--", *args, f"out={out}"],
-            cwd=str(paths.ROOT),
-            check=True,
-        )
+        rust_examples.run("full_car_reference", [*args, f"out={out}"])
         data = np.genfromtxt(out, delimiter=",", names=True)
     finally:
         os.remove(out)

@@ -19,12 +19,11 @@ Every function here runs on a short horizon too (tests/python/test_vehicle_repor
 
 import argparse
 import math
-import subprocess
 import time
 
 import numpy as np
 
-from . import iso2631, paths, ssp, vehicle
+from . import iso2631, paths, rust_examples, ssp, vehicle
 
 OUT = paths.TARGET / "vehicle"
 CORNERS = vehicle.CORNERS
@@ -60,13 +59,7 @@ def steady_power(road_class, speed, r_load=10.0, **options):
     the road's realisation, and the closed form of one wheel the example prints beside it."""
     args = [f"class={road_class}", f"speed={speed!r}", f"r_load={r_load!r}", "road=iso", "power=1"]
     args += [f"{k}={v}" for k, v in options.items()]
-    out = subprocess.run(
-        ["cargo", "run", "--quiet", "--release", "--example", "full_car_reference", "--", *args],
-        cwd=str(paths.ROOT),
-        check=True,
-        capture_output=True,
-        text=True,
-    ).stdout.splitlines()
+    out = rust_examples.run("full_car_reference", args, capture_output=True, text=True).stdout.splitlines()
     rows = [line.split(",") for line in out[1:]]
     return {r[0]: float(r[1]) for r in rows}, float(rows[0][2])
 
@@ -184,14 +177,8 @@ def quarter_car(road_class, speed, r_load=10.0):
     """The monolithic quarter car's exact steady damper power over the closed form on the same
     road realisation (what the road's band and its cosines alone make of the closed form),
     {"total": ratio}."""
-    out = subprocess.run(
-        ["cargo", "run", "--quiet", "--release", "--example", "quarter_car_reference", "--", "road=iso"]
-        + [f"class={road_class}", f"speed={speed!r}", "m=300", "k=20000", f"r_load={r_load!r}", "power=1"],
-        cwd=str(paths.ROOT),
-        check=True,
-        capture_output=True,
-        text=True,
-    ).stdout.splitlines()
+    args = ["road=iso", f"class={road_class}", f"speed={speed!r}", "m=300", "k=20000", f"r_load={r_load!r}", "power=1"]
+    out = rust_examples.run("quarter_car_reference", args, capture_output=True, text=True).stdout.splitlines()
     damper, _load, closed = (float(x) for x in out[1].split(","))
     return {"total": damper / closed, **{c: damper / closed for c in CORNERS}}
 

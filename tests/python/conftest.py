@@ -3,12 +3,18 @@ target/fmu/BallScrewEHSA.fmu as `cargo fmu` left it (build/test.sh runs `cargo f
 first). Everything else comes from the ehsa_fmu package (python/ehsa_fmu), installed into
 target/venv by build/venv.sh: `from ehsa_fmu import reference as ref`."""
 
+import os
+
 import fmpy
 import pytest
 from ehsa_fmu import paths
 from ehsa_fmu.fmu import FmuInstance
 
 FMU_PATH = paths.fmu("BallScrewEHSA")
+
+# The Rust reference examples in the dev profile, which `cargo test --workspace` has built
+# before pytest in the test command (python/ehsa_fmu/rust_examples.py says why).
+os.environ.setdefault("EHSA_EXAMPLE_PROFILE", "dev")
 
 
 # --- the FMU -----------------------------------------------------------------
