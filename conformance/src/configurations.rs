@@ -53,17 +53,12 @@ pub fn declared_configurations_are_valid<T: Target>() {
 
 /// In every configuration: an FMU state taken, serialized and restored
 /// (into the same instance and into a fresh one with the defaults) resumes
-/// the run, and an in-place update of a state equals a new one. To
-/// rounding, not bit for bit: a model may rebuild derived data (a
-/// discretisation for a step within rounding of another) after a restore
-/// (FullCarRide does, a last-bit difference); a state restored wrongly (a
-/// regime, a parameter, an input rate lost) differs by far more.
+/// the run bit for bit, and an in-place update of a state equals a new one.
+/// Bit for bit, as a master that rolls back and retries a step needs: what
+/// a model derives again after a restore must be what the run had (e.g.
+/// FullCarRide's kept step, whose exponential it computes again).
 pub fn fmu_states_resume_in_every_configuration<T: Target>() {
-    let close = |a: &[f64], b: &[f64]| {
-        a.iter()
-            .zip(b)
-            .all(|(x, y)| x.to_bits() == y.to_bits() || (x - y).abs() <= 1e-12 * x.abs().max(y.abs()) + 1e-300)
-    };
+    let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
     for config in every::<T>() {
         let fmu = Fmu::<T>::ready_in(config);
         let api = fmu.api();

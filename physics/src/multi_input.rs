@@ -81,10 +81,14 @@ struct Derived {
 }
 
 /// Buffers of `step`, sized on its first call; a clone starts empty (an
-/// empty `Vec` or matrix holds no heap memory, so cloning allocates nothing).
+/// empty `Vec` or matrix holds no heap memory, so cloning allocates nothing)
+/// but for the kept step, whose exponential it computes again when first
+/// needed: so a clone goes on bit for bit as the original does.
 #[derive(Debug, Default)]
 struct Workspace {
-    cached: Option<f64>,
+    /// The whole step whose exponential `phi` holds, once `phi_ready`.
+    kept: Option<f64>,
+    phi_ready: bool,
     phi: DMatrix<f64>,
     sub: DMatrix<f64>,
     w1: DMatrix<f64>,
@@ -98,7 +102,10 @@ struct Workspace {
 
 impl Clone for Workspace {
     fn clone(&self) -> Self {
-        Self::default()
+        Self {
+            kept: self.kept,
+            ..Self::default()
+        }
     }
 }
 
@@ -107,7 +114,8 @@ impl Workspace {
         if self.phi.nrows() != size || self.xp.len() != 2 * n {
             let square = || DMatrix::zeros(size, size);
             *self = Self {
-                cached: None,
+                kept: self.kept,
+                phi_ready: false,
                 phi: square(),
                 sub: square(),
                 w1: square(),
@@ -188,7 +196,8 @@ impl Derived {
         let (n2, nf2) = (2 * self.n, 2 * self.forces);
         let mid = 0.5 * (a + b);
         let Workspace {
-            cached,
+            kept,
+            phi_ready,
             phi,
             sub,
             w1,
@@ -219,8 +228,12 @@ impl Derived {
             // of the second factor is exact to 1e-16 / 6 (its next term), so
             // it is applied to z (two products with A) instead of computing
             // a new exponential.
-            match *cached {
+            match *kept {
                 Some(hc) if (h - hc).abs() * self.norm1 <= 1e-5 => {
+                    if !*phi_ready {
+                        exp_into(&self.augmented, hc, phi, w1, w2);
+                        *phi_ready = true;
+                    }
                     let delta = h - hc;
                     if delta != 0.0 {
                         mul_vec(&self.augmented, z, az);
@@ -232,7 +245,7 @@ impl Derived {
                 }
                 _ => {
                     exp_into(&self.augmented, h, phi, w1, w2);
-                    *cached = Some(h);
+                    (*kept, *phi_ready) = (Some(h), true);
                 }
             }
             phi
@@ -393,6 +406,24 @@ impl MultiInputSystem {
             }),
             work: Workspace::default(),
         })
+    }
+
+    /// The whole step whose exponential the stepper keeps: the first it
+    /// took, or the last that differed from it by more than rounding. Steps
+    /// within `1e-5 / ||A||_1` of it use its exponential with a series
+    /// correction, so a run's last bits depend on it: a copy restored with
+    /// [`Self::keep_step`] goes on bit for bit as the run that returned it.
+    pub fn kept_step(&self) -> Option<f64> {
+        self.work.kept
+    }
+
+    /// Makes the next steps use the exponential of `step` (computed when
+    /// first needed), as the run that returned it from [`Self::kept_step`]
+    /// did; `None` as a new system.
+    pub fn keep_step(&mut self, step: Option<f64>) {
+        if self.work.kept.map(f64::to_bits) != step.map(f64::to_bits) {
+            (self.work.kept, self.work.phi_ready) = (step, false);
+        }
     }
 
     /// The number `n` of coordinates (the state `[q, q']` has `2 n`).
@@ -620,6 +651,55 @@ mod tests {
         // is 2.9e-9 off.
         let relative = err / scale.iter().cloned().fold(f64::INFINITY, f64::min);
         assert!(relative < 1e-12, "{relative:e}");
+    }
+
+    #[test]
+    fn a_clone_or_a_new_system_keeping_the_step_goes_on_bit_for_bit() {
+        // Steps that differ from the first in the last bits (t far from 0)
+        // use its exponential with a correction: a copy must use the same
+        // one, not that of its own first step, to give the same bits.
+        let (mass, damping, stiffness) = two_dof();
+        let input = MultiInput {
+            mass,
+            damping,
+            stiffness,
+            channels: vec![Channel {
+                road: Road::iso8608(2, 20.0, 3, 0.011, 2.83, 50),
+                b_r: vec![0.0, 2e5],
+                b_rd: vec![0.0, 0.0],
+            }],
+            forces: vec![vec![-1.0, 1.0]],
+        };
+        let mut run = MultiInputSystem::new(&input);
+        let step = |s: &mut MultiInputSystem, x: &mut [f64; 4], i: usize| {
+            let (a, b) = (1000.3 + i as f64 * 1e-3, 1000.3 + (i + 1) as f64 * 1e-3);
+            let f = [LinearForce {
+                f0: 50.0,
+                f1: 10.0,
+                t0: a,
+            }];
+            s.step_slice(x, a, b - a, &f);
+        };
+        let mut x = [0.0; 4];
+        for i in 0..50 {
+            step(&mut run, &mut x, i);
+        }
+        let mut copy = run.clone();
+        let mut rebuilt = MultiInputSystem::new(&input);
+        rebuilt.keep_step(run.kept_step());
+        let mut forgetful = MultiInputSystem::new(&input);
+        let (mut y, mut z, mut w) = (x, x, x);
+        for i in 50..300 {
+            step(&mut run, &mut x, i);
+            step(&mut copy, &mut y, i);
+            step(&mut rebuilt, &mut z, i);
+            step(&mut forgetful, &mut w, i);
+        }
+        let bits = |v: &[f64; 4]| v.map(f64::to_bits);
+        assert_eq!(bits(&y), bits(&x), "clone");
+        assert_eq!(bits(&z), bits(&x), "a new system keeping the step");
+        // Without it the copy keeps its own first step: the test can tell.
+        assert_ne!(bits(&w), bits(&x), "a new system that forgot the step");
     }
 
     #[test]

@@ -1081,6 +1081,10 @@ pub struct FullCarRide {
     x: [f64; 2 * DOF],
     time: f64,
     start_time: f64,
+    /// The step whose exponential the system keeps
+    /// ([`MultiInputSystem::kept_step`]), saved with an FMU state so that a
+    /// restored state goes on bit for bit, in any instance.
+    kept_step: Option<f64>,
     /// Built from the parameters when first needed; why not, if they make
     /// no solvable system (each valid alone, they can still combine so).
     #[serde(skip)]
@@ -1090,7 +1094,12 @@ pub struct FullCarRide {
 impl FullCarRide {
     fn built(&self) -> Result<&MultiInputSystem, &str> {
         self.system
-            .get_or_init(|| MultiInputSystem::try_new(&self.settings.car.system(self.settings.roads())))
+            .get_or_init(|| {
+                MultiInputSystem::try_new(&self.settings.car.system(self.settings.roads())).map(|mut system| {
+                    system.keep_step(self.kept_step);
+                    system
+                })
+            })
             .as_ref()
             .map_err(String::as_str)
     }
@@ -1313,6 +1322,7 @@ impl Model for FullCarRide {
             x: [0.0; 2 * DOF],
             time: 0.0,
             start_time: 0.0,
+            kept_step: None,
             system: OnceCell::new(),
         }
     }
@@ -1345,6 +1355,11 @@ impl Model for FullCarRide {
         self.start_time = start_time;
         self.time = start_time;
         self.x = self.settings.initial;
+        // A run from the start is stepped as in a new instance.
+        self.kept_step = None;
+        if let Some(Ok(system)) = self.system.get_mut() {
+            system.keep_step(None);
+        }
     }
 
     fn time(&self) -> f64 {
@@ -1360,7 +1375,9 @@ impl Model for FullCarRide {
         let mut x = self.x;
         self.system();
         let system = self.system.get_mut().and_then(|s| s.as_mut().ok());
-        system.expect("built above").step_slice(&mut x, time, step, &forces);
+        let system = system.expect("built above");
+        system.step_slice(&mut x, time, step, &forces);
+        self.kept_step = system.kept_step();
         self.x = x;
         for i in 0..4 {
             self.force[i] += self.force_rate[i] * step;
@@ -1381,6 +1398,9 @@ impl Model for FullCarRide {
             .all(|x| x.is_finite());
         if !finite || self.time < self.start_time {
             return Err("the state holds a non-finite number or a time before its start".into());
+        }
+        if !self.kept_step.is_none_or(|h| h.is_finite() && h > 0.0) {
+            return Err("the state's kept step is not a finite step size".into());
         }
         if self.settings.road == ROAD_ISO8608 && self.settings.iso_n_min >= self.settings.iso_n_max {
             return Err("the state's ISO 8608 band is empty".into());
