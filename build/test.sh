@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# The whole test suite, stage by stage: the Debian packages it needs, the Python environment, ruff, rustfmt,
-# clippy, rustdoc, `cargo fmu`, the other platforms' binaries and their tests
-# under wine and qemu-user (build/cross/test.sh), the Rust tests (the
-# conformance suite on every FMU), the load/unload leak cycles (and valgrind),
-# a fuzz smoke run, and the Python tests that load the packaged FMUs (which
-# then carry every platform's binary) through fmpy. Every stage runs even
-# after one fails; a summary of all of them comes last, and the exit status is
+# The whole test suite, stage by stage: the Debian packages it needs; the
+# Python environment, the cross toolchains and cargo-fuzz (these three
+# installs in the background); rustfmt, clippy, rustdoc, `cargo fmu`, ruff;
+# the other platforms' binaries and their tests under wine and qemu-user
+# (build/cross/test.sh); the Rust tests (the conformance suite on every FMU);
+# the load/unload leak cycles (and valgrind); a fuzz smoke run (in the
+# background) and the Python tests that load the packaged FMUs (which then
+# carry every platform's binary) through fmpy. Every stage runs even after
+# one fails; a summary of all of them comes last, and the exit status is
 # non-zero if any failed. Each stage's output is also kept in
 # target/test-logs/<stage>.log.
 #
@@ -27,25 +29,59 @@ fi
 export CARGO_PROFILE_DEV_DEBUG=line-tables-only
 
 names=() statuses=() details=() times=()
-total=12
+total=14
 index=0
 passed=0 failed=0
+
+log_of() { echo "$logs/$(tr ' ' '_' <<<"$1" | tr -cd 'A-Za-z0-9_-').log"; }
+
+# record NAME LOG STATUS SECONDS: a finished stage, for the summary.
+record() {
+    names+=("$1")
+    times+=("$4 s")
+    if [ "$3" = 0 ]; then statuses+=(ok); else statuses+=(FAILED); fi
+    detail "$1" "$2" "$3"
+    details+=("$DETAIL")
+}
 
 # stage NAME COMMAND...: runs COMMAND, its output shown and kept in the log.
 stage() {
     local name="$1" log start status
     shift
     index=$((index + 1))
-    log="$logs/$(tr ' ' '_' <<<"$name" | tr -cd 'A-Za-z0-9_-').log"
+    log="$(log_of "$name")"
     echo "== test.sh [$index/$total] $name" >&2
     start=$(date +%s)
     "$@" 2>&1 | tee "$log"
     status=${PIPESTATUS[0]}
-    names+=("$name")
-    times+=("$(($(date +%s) - start)) s")
-    if [ "$status" = 0 ]; then statuses+=(ok); else statuses+=(FAILED); fi
-    detail "$name" "$log" "$status"
-    details+=("$DETAIL")
+    record "$name" "$log" "$status" "$(($(date +%s) - start))"
+}
+
+# background NAME COMMAND...: starts COMMAND beside the stages that follow,
+# for work that waits on the network, the disk or one core (downloads and
+# installs, one Python process) while those keep both cores busy. Its output
+# goes to its log only; `finish NAME` waits for it, then shows the log's end
+# (all of it on failure) and records the stage with its own time.
+declare -A bg_pid bg_index bg_start
+background() {
+    local name="$1" log
+    shift
+    index=$((index + 1))
+    log="$(log_of "$name")"
+    echo "== test.sh [$index/$total] $name: started beside the next stages (log $log)" >&2
+    bg_index[$name]=$index bg_start[$name]=$(date +%s)
+    ( "$@" >"$log" 2>&1; echo $? >"$log.status"; date +%s >"$log.end" ) &
+    bg_pid[$name]=$!
+}
+finish() {
+    local name="$1" log status took
+    log="$(log_of "$name")"
+    wait "${bg_pid[$name]}"
+    status="$(cat "$log.status" 2>/dev/null || echo 1)"
+    took=$(($(cat "$log.end" 2>/dev/null || date +%s) - bg_start[$name]))
+    echo "== test.sh [${bg_index[$name]}/$total] $name: $([ "$status" = 0 ] && echo done || echo FAILED) in $took s" >&2
+    if [ "$status" = 0 ]; then tail -n 3 "$log" >&2; else cat "$log" >&2; fi
+    record "$name" "$log" "$status" "$took"
 }
 
 sum() { awk '{ s += $1 } END { print s + 0 }'; }
@@ -90,6 +126,14 @@ detail() {
             DETAIL="$(sed -n "${line}\1 \2/p" "$log" | paste -sd, | sed 's/,/, /g') passed; $(grep -c 'P_avg bit-identical' "$log") P_avg bit-identical to linux64's"
             [ "$status" = 0 ] || DETAIL="$DETAIL; see $log"
             ;;
+        "Python environment")
+            DETAIL="target/venv, requirements/tests.txt"
+            [ "$status" = 0 ] || DETAIL="see $log"
+            ;;
+        "cross toolchains" | cargo-fuzz)
+            DETAIL="$(grep -v '^ ' "$log" | tail -n 1 | cut -c1-100)"
+            [ "$status" = 0 ] || DETAIL="see $log"
+            ;;
         "leak cycles")
             DETAIL="$(grep -oE '[0-9]+ bytes lost, [0-9?]+ errors' "$log" | head -n 1) under valgrind"
             [ "$status" = 0 ] || DETAIL="see $log"
@@ -98,38 +142,46 @@ detail() {
     esac
 }
 
-# The environment's PATH and FMI2_HEADERS must reach the later stages: sourced
-# in this shell, its output shown and kept through a process substitution.
 # Beyond the toolchains: valgrind (leak cycles) and libtbb12, the library of
 # Ecos that ecospy loads (tests/python/test_ssp.py).
 stage "Debian packages" bash build/debian_packages.sh valgrind libtbb12
-venv_ok=0
-index=$((index + 1))
-echo "== test.sh [$index/$total] Python environment" >&2
-start=$(date +%s)
-if source build/venv.sh tests > >(tee "$logs/venv.log" >&2) 2>&1; then venv_ok=1; fi
-names+=("Python environment") times+=("$(($(date +%s) - start)) s")
-if [ "$venv_ok" = 1 ]; then statuses+=(ok) details+=("target/venv, requirements/tests.txt")
-else statuses+=(FAILED) details+=("see $logs/venv.log"); fi
-
-python_stage() { # the Python stages need the environment
-    if [ "$venv_ok" = 1 ]; then "$@"; else echo "no target/venv (the first stage failed)"; return 1; fi
-}
-ruff_all() { ruff check python tests/python examples && ruff format --check python tests/python examples; }
-
-stage "ruff" python_stage ruff_all
+# win64 and aarch64-linux, built and tested under wine and qemu-user; the
+# darwin builds (checked as files only, never run here) would add about 5
+# minutes: CROSS_PLATFORMS="win64 aarch64-linux darwin64 aarch64-darwin" adds them.
+cross_platforms="${CROSS_PLATFORMS:-win64 aarch64-linux}"
+# The installs, beside the first compiling stages: pip's downloads and
+# unpacking, apt's (the cross toolchains, wine, qemu-user; the cross stage
+# runs the same setup again, which then finds everything), cargo-fuzz's build.
+background "Python environment" bash build/venv.sh tests
+# shellcheck disable=SC2086 # (the platforms are words)
+background "cross toolchains" bash build/cross/setup.sh --run $cross_platforms
+background "cargo-fuzz" bash fuzz/smoke.sh --install-only
 stage "rustfmt" cargo fmt --all -- --check
 stage "clippy" cargo clippy --workspace --all-targets --quiet -- -D warnings
 stage "rustdoc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 stage "cargo fmu" cargo fmu
-# win64 and aarch64-linux, built and tested under wine and qemu-user; the
-# darwin builds (checked as files only, never run here) would add about 5
-# minutes: CROSS_PLATFORMS="win64 aarch64-linux darwin64 aarch64-darwin" adds them.
-stage "cross platforms" env CROSS_PLATFORMS="${CROSS_PLATFORMS:-win64 aarch64-linux}" bash build/cross/test.sh
+
+# The environment's PATH and FMI2_HEADERS must reach the later stages: made
+# in the background above, then sourced in this shell (which finds it made).
+finish "Python environment"
+venv_ok=0
+if [ "${statuses[-1]}" = ok ] && source build/venv.sh tests; then venv_ok=1; fi
+python_stage() { # the Python stages need the environment
+    if [ "$venv_ok" = 1 ]; then "$@"; else echo "no target/venv (its stage failed)"; return 1; fi
+}
+ruff_all() { ruff check python tests/python examples && ruff format --check python tests/python examples; }
+stage "ruff" python_stage ruff_all
+
+finish "cross toolchains"
+stage "cross platforms" env CROSS_PLATFORMS="$cross_platforms" bash build/cross/test.sh
 stage "cargo test" cargo test --workspace
 stage "leak cycles" bash build/valgrind_cycles.sh
-stage "fuzz smoke" env FUZZ_SECONDS=15 bash fuzz/smoke.sh
+# The fuzz targets' build and their runs beside pytest, which keeps one core
+# busy.
+finish "cargo-fuzz"
+background "fuzz smoke" env FUZZ_SECONDS=15 bash fuzz/smoke.sh
 stage "pytest" python_stage python -m pytest tests/python
+finish "fuzz smoke"
 
 echo >&2
 echo "== test.sh summary (logs in $logs/)" >&2

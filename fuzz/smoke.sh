@@ -26,9 +26,18 @@
 #   FUZZ_INPUT=fuzz/artifacts/<target>/crash-... cargo test -p fmu_conformance --test <target> fuzz_regressions
 # and, once fixed, keep it as a regression, without its first byte:
 #   tail -c +2 <file> > fuzz/regressions/<modelIdentifier>/<function>/<what_it_found>
+#
+# `bash fuzz/smoke.sh --install-only` does only the nightly check and the
+# install of cargo-fuzz (build/test.sh runs it in the background early on).
 set -uo pipefail
 cd "$(dirname "$0")"
 seconds="${FUZZ_SECONDS:-15}"
+install_only=0
+case "${1:-}" in
+    --install-only) install_only=1 ;;
+    "") ;;
+    *) echo "usage: bash fuzz/smoke.sh [--install-only]" >&2; exit 2 ;;
+esac
 
 # The regression folder of a target: its crate's modelIdentifier.
 model_of() {
@@ -55,6 +64,10 @@ if ! cargo +nightly fuzz --version >/dev/null 2>&1; then
         exit 1
     fi
     echo "fuzz smoke: installed $(cargo +nightly fuzz --version 2>&1)" >&2
+fi
+if [ "$install_only" = 1 ]; then
+    echo "fuzz smoke: $(cargo +nightly fuzz --version 2>&1) is there"
+    exit 0
 fi
 
 if ! cargo +nightly fuzz build >artifacts/smoke-build.log 2>&1; then
