@@ -98,6 +98,10 @@ struct Workspace {
     /// `A z` and `A A z`: the correction to a nearly equal cached step.
     az: Vec<f64>,
     aaz: Vec<f64>,
+    /// The particular solution at the last sub-step's end, and that end's
+    /// time (its bits) and window: the next sub-step's start, most often.
+    end: Vec<f64>,
+    end_at: Option<(u64, usize)>,
 }
 
 impl Clone for Workspace {
@@ -124,6 +128,8 @@ impl Workspace {
                 xp: vec![0.0; 2 * n],
                 az: vec![0.0; size],
                 aaz: vec![0.0; size],
+                end: vec![0.0; 2 * n],
+                end_at: None,
             };
         }
     }
@@ -206,8 +212,17 @@ impl Derived {
             xp,
             az,
             aaz,
+            end,
+            end_at,
         } = w;
-        self.particular(a, mid, xp);
+        // The road modes, hundreds on an ISO road, cost most of a step: the
+        // solution at a step's end is that at the next one's start.
+        let window = self.edges.partition_point(|&e| e <= mid);
+        if *end_at == Some((a.to_bits(), window)) {
+            xp.copy_from_slice(end);
+        } else {
+            self.particular(a, mid, xp);
+        }
         for i in 0..n2 {
             z[i] = x[i] - xp[i];
         }
@@ -254,6 +269,8 @@ impl Derived {
             sub
         };
         self.particular(b, mid, xp);
+        end.copy_from_slice(xp);
+        *end_at = Some((b.to_bits(), window));
         mul_vec(propagator, z, x);
         for (xi, p) in x.iter_mut().zip(xp.iter()) {
             *xi += p;
@@ -700,6 +717,66 @@ mod tests {
         assert_eq!(bits(&z), bits(&x), "a new system keeping the step");
         // Without it the copy keeps its own first step: the test can tell.
         assert_ne!(bits(&w), bits(&x), "a new system that forgot the step");
+    }
+
+    #[test]
+    fn the_particular_solution_kept_from_a_step_end_is_the_one_computed_again() {
+        // A bump (windows with edges inside steps) on one channel, an ISO
+        // road on the other: a run that reuses each step's end against one
+        // cloned before every step (an empty cache, the same kept step).
+        let (mass, damping, stiffness) = two_dof();
+        let mut run = MultiInputSystem::new(&MultiInput {
+            mass,
+            damping,
+            stiffness,
+            channels: vec![
+                Channel {
+                    road: Road::bump(0.05, 0.5, 1.0, 10.0),
+                    b_r: vec![0.0, 2e5],
+                    b_rd: vec![0.0, 0.0],
+                },
+                Channel {
+                    road: Road::iso8608(3, 20.0, 7, 0.011, 2.83, 40),
+                    b_r: vec![0.0, 1e5],
+                    b_rd: vec![0.0, 50.0],
+                },
+            ],
+            forces: vec![vec![-1.0, 1.0]],
+        });
+        let mut fresh = run.clone();
+        let split = run.clone();
+        let (mut x, mut y, mut z) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+        let (mut edges, mut err, mut scale) = (0, 0.0_f64, 0.0_f64);
+        for i in 0..300 {
+            let (a, b) = (i as f64 * 7e-4, (i + 1) as f64 * 7e-4);
+            let f = [LinearForce {
+                f0: 50.0,
+                f1: -10.0,
+                t0: a,
+            }];
+            run.step_slice(&mut x, a, b - a, &f);
+            let mut copy = fresh.clone();
+            copy.step_slice(&mut y, a, b - a, &f);
+            fresh = copy;
+            // Each piece between edges a step of its own, on a new copy:
+            // no end is reused, across an edge least of all.
+            let mut t = a;
+            while t < b {
+                let piece_end = split.next_edge(t, b).unwrap_or(b);
+                edges += (piece_end < b) as usize;
+                split.clone().step_slice(&mut z, t, piece_end - t, &f);
+                t = piece_end;
+            }
+            for k in 0..4 {
+                err = err.max((x[k] - z[k]).abs());
+                scale = scale.max(z[k].abs());
+            }
+        }
+        assert!(edges >= 2, "the bump's edges fall inside steps");
+        assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits));
+        // The pieces' exponentials are computed otherwise (as whole steps):
+        // rounding, ~1e-15 a step; an end reused across an edge is 1e-2 off.
+        assert!(err < 1e-12 * scale, "{err:e} of {scale:e}");
     }
 
     #[test]
