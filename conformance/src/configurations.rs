@@ -4,9 +4,10 @@
 //! allocation, thread and FMU-state checks run in every one of them, the
 //! defaults first ([`every`]).
 
-use crate::importer::OK;
+use crate::fmi3::{Fmu3, Kind, update_discrete_states};
+use crate::importer::{ERROR, OK};
 use crate::{Fmu, Target};
-use fmu_framework::{Causality, Configuration, Model};
+use fmu_framework::{Causality, Configuration, Model, capabilities};
 
 /// The defaults (no values set).
 pub const DEFAULT: Configuration = Configuration {
@@ -51,19 +52,25 @@ pub fn declared_configurations_are_valid<T: Target>() {
     }
 }
 
-/// In every configuration: an FMU state taken, serialized and restored
-/// (into the same instance and into a fresh one with the defaults) resumes
-/// the run, and an in-place update of a state equals a new one. To
-/// rounding, not bit for bit: a model may rebuild derived data (a
-/// discretisation for a step within rounding of another) after a restore
+/// Two runs resumed alike: every value equal bit for bit or to 1e-12
+/// relative. To rounding, not bit for bit: a model may rebuild derived data
+/// (a discretisation for a step within rounding of another) after a restore
 /// (FullCarRide does, a last-bit difference); a state restored wrongly (a
-/// regime, a parameter, an input rate lost) differs by far more.
-pub fn fmu_states_resume_in_every_configuration<T: Target>() {
-    let close = |a: &[f64], b: &[f64]| {
-        a.iter()
+/// regime, a parameter, an input rate lost) differs by far more. The FMI 2.0
+/// and FMI 3.0 checks compare with this one rule.
+pub fn resumed_alike(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len()
+        && a.iter()
             .zip(b)
             .all(|(x, y)| x.to_bits() == y.to_bits() || (x - y).abs() <= 1e-12 * x.abs().max(y.abs()) + 1e-300)
-    };
+}
+
+/// In every configuration: an FMU state taken, serialized and restored
+/// (into the same instance and into a fresh one with the defaults) resumes
+/// the run ([`resumed_alike`]), and an in-place update of a state equals a
+/// new one.
+pub fn fmu_states_resume_in_every_configuration<T: Target>() {
+    let close = resumed_alike;
     for config in every::<T>() {
         let fmu = Fmu::<T>::ready_in(config);
         let api = fmu.api();
@@ -101,4 +108,122 @@ pub fn fmu_states_resume_in_every_configuration<T: Target>() {
         assert_eq!(unsafe { (api.fmi2SetFMUstate)(fmu.c, slot) }, OK);
         assert_eq!(fmu.serialized_now(), then, "{}: in-place state", config.name);
     }
+}
+
+/// FMI 3.0's FMU-state functions in every configuration, Co-Simulation and
+/// (where the model offers it) Model Exchange, as
+/// [`fmu_states_resume_in_every_configuration`] checks FMI 2.0's: a state
+/// taken with fmi3GetFMUState, restored with fmi3SetFMUState, and
+/// serialized and deserialized (into the same instance, and into a fresh
+/// one, only instantiated, in the next configuration: the state carries
+/// every parameter) resumes the run ([`resumed_alike`]); fmi3GetFMUState
+/// into a state updates it in place, bit for bit. A configuration the
+/// model refuses in Model Exchange (BallScrewEHSA's extensions are
+/// Co-Simulation only) must be refused at fmi3ExitInitializationMode with
+/// fmi3Error and a message; it has no state to resume.
+pub fn fmi3_fmu_states_resume_in_every_configuration<T: Target>() {
+    let configs: Vec<&Configuration> = every::<T>().collect();
+    let mut me_resumed = 0;
+    for (i, config) in configs.iter().enumerate() {
+        let next = configs[(i + 1) % configs.len()];
+        fmi3_resumes::<T>(Kind::CoSimulation, config, next);
+        if capabilities::<T::M>().model_exchange && fmi3_resumes::<T>(Kind::ModelExchange, config, next) {
+            me_resumed += 1;
+        }
+    }
+    // The defaults always run in Model Exchange where it is offered.
+    assert!(!capabilities::<T::M>().model_exchange || me_resumed > 0);
+}
+
+/// One instance of `kind` in `config`: run, a state taken, run on, the state
+/// restored three ways, each resuming alike. False if Model Exchange
+/// refused `config`.
+fn fmi3_resumes<T: Target>(kind: Kind, config: &Configuration, next: &Configuration) -> bool {
+    let h = 1e-3;
+    let fmu = Fmu3::<T>::instantiate(kind);
+    let api = fmu.api();
+    fmu.configure(config);
+    let what = format!("FMI 3.0 {kind:?} in {}", config.name);
+    unsafe {
+        assert_eq!(
+            (api.fmi3EnterInitializationMode)(fmu.c, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        match (api.fmi3ExitInitializationMode)(fmu.c) {
+            OK => {}
+            ERROR if kind == Kind::ModelExchange && config.name != DEFAULT.name => {
+                let log = fmu.log.messages();
+                assert!(
+                    log.iter().any(|m| m.starts_with("fmi3ExitInitializationMode")),
+                    "{what}: refused without a message: {log:?}"
+                );
+                return false;
+            }
+            other => panic!(
+                "{what}: fmi3ExitInitializationMode returned {other}: {:?}",
+                fmu.log.messages()
+            ),
+        }
+    }
+    // The run and the next time event an importer keeps beside the state.
+    let mut event = None;
+    if kind == Kind::ModelExchange {
+        event = update_discrete_states(&fmu);
+        assert_eq!(unsafe { (api.fmi3EnterContinuousTimeMode)(fmu.c) }, OK);
+    }
+    let run = |fmu: &Fmu3<T>, n: usize, event: Option<f64>| match kind {
+        Kind::CoSimulation => {
+            fmu.run(n, h);
+            None
+        }
+        Kind::ModelExchange => fmu.integrate(n, h, event),
+    };
+    // Every value, and in Model Exchange the derivatives too.
+    let values = |fmu: &Fmu3<T>| {
+        let mut all = fmu.get_all();
+        if kind == Kind::ModelExchange {
+            all.extend(fmu.derivatives());
+        }
+        all
+    };
+    let at_saved = run(&fmu, 100, event);
+    let saved = fmu.state();
+    let bytes = fmu.serialize(saved);
+    run(&fmu, 300, at_saved);
+    let ahead = values(&fmu);
+    let again = |how: &str, fmu: &Fmu3<T>, state| {
+        let status = unsafe { (api.fmi3SetFMUState)(fmu.c, state) };
+        assert_eq!(status, OK, "{what}: {how}: {:?}", fmu.log.messages());
+        let event = run(fmu, 300, at_saved);
+        let now = values(fmu);
+        assert!(
+            resumed_alike(&now, &ahead),
+            "{what}: {how}: a restored state resumes otherwise: {now:?} vs {ahead:?}"
+        );
+        event
+    };
+    again("restored", &fmu, saved);
+    let copy = fmu.deserialize(&bytes).expect("own state deserializes");
+    event = again("deserialized", &fmu, copy);
+    let fresh = Fmu3::<T>::instantiate(kind);
+    fresh.configure(next);
+    let copy = fresh
+        .deserialize(&bytes)
+        .unwrap_or_else(|_| panic!("{what}: deserializes into another instance: {:?}", fresh.log.messages()));
+    again(
+        &format!("deserialized into an instance instantiated in {}", next.name),
+        &fresh,
+        copy,
+    );
+    // In place: `saved` updated to a later point, run past, restored: the
+    // same instance, the same derived data, so bit for bit.
+    let mut slot = saved;
+    event = run(&fmu, 50, event);
+    assert_eq!(unsafe { (api.fmi3GetFMUState)(fmu.c, &mut slot) }, OK);
+    assert_eq!(slot, saved, "{what}: updated in place");
+    let then = fmu.serialized();
+    run(&fmu, 200, event);
+    assert_eq!(unsafe { (api.fmi3SetFMUState)(fmu.c, slot) }, OK);
+    assert_eq!(fmu.serialized(), then, "{what}: in-place state");
+    true
 }

@@ -186,18 +186,124 @@ impl<T: Target> Fmu3<T> {
         bytes[crate::importer::fmi_state_offset::<T>(&bytes)]
     }
 
-    fn serialized(&self) -> Vec<u8> {
-        let api = self.api();
+    /// The FMU state now, serialized.
+    pub fn serialized(&self) -> Vec<u8> {
+        let mut s = self.state();
+        let bytes = self.serialize(s);
+        assert_eq!(unsafe { (self.api().fmi3FreeFMUState)(self.c, &mut s) }, OK);
+        bytes
+    }
+
+    /// A new FMU state (fmi3GetFMUState into NULL).
+    pub fn state(&self) -> fmi3FMUState {
         let mut s: fmi3FMUState = ptr::null_mut();
-        unsafe {
-            assert_eq!((api.fmi3GetFMUState)(self.c, &mut s), OK, "{:?}", self.log.messages());
-            let mut size = 0;
-            assert_eq!((api.fmi3SerializedFMUStateSize)(self.c, s, &mut size), OK);
-            let mut bytes = vec![0u8; size];
-            assert_eq!((api.fmi3SerializeFMUState)(self.c, s, bytes.as_mut_ptr(), size), OK);
-            assert_eq!((api.fmi3FreeFMUState)(self.c, &mut s), OK);
-            bytes
+        let status = unsafe { (self.api().fmi3GetFMUState)(self.c, &mut s) };
+        assert_eq!(status, OK, "{:?}", self.log.messages());
+        s
+    }
+
+    // An FMU state is an opaque handle that only the FMU dereferences (and checks).
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
+    pub fn serialize(&self, s: fmi3FMUState) -> Vec<u8> {
+        let api = self.api();
+        let mut size = 0;
+        assert_eq!(unsafe { (api.fmi3SerializedFMUStateSize)(self.c, s, &mut size) }, OK);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            unsafe { (api.fmi3SerializeFMUState)(self.c, s, bytes.as_mut_ptr(), size) },
+            OK
+        );
+        bytes
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi3FMUState, fmi3Status> {
+        let mut s: fmi3FMUState = ptr::null_mut();
+        match unsafe { (self.api().fmi3DeserializeFMUState)(self.c, bytes.as_ptr(), bytes.len(), &mut s) } {
+            OK => Ok(s),
+            other => Err(other),
         }
+    }
+
+    /// The FMU's time (the independent variable, read as a Float64).
+    pub fn time(&self) -> f64 {
+        self.get(fmu_framework::xml3::time_value_reference::<T::M>())
+    }
+
+    /// Every variable's value as a Float64 (Int32s converted), then the time.
+    pub fn get_all(&self) -> Vec<f64> {
+        let mut all: Vec<f64> = T::M::variables()
+            .iter()
+            .enumerate()
+            .map(|(i, v)| match v.ty() {
+                Type::Real => self.get(i as u32),
+                Type::Integer => {
+                    let mut x = 0;
+                    let status = unsafe { (T::API3.fmi3GetInt32)(self.c, &(i as u32), 1, &mut x, 1) };
+                    assert_eq!(status, OK, "{:?}", self.log.messages());
+                    f64::from(x)
+                }
+            })
+            .collect();
+        all.push(self.time());
+        all
+    }
+
+    /// Steps from the FMU's time `n` times by `h`, as importers do.
+    pub fn run(&self, n: usize, h: f64) {
+        let t0 = self.time();
+        for i in 0..n {
+            let t = t0 + i as f64 * h;
+            let next = t0 + (i + 1) as f64 * h;
+            assert_eq!(self.step(t, next - t), OK, "{:?}", self.log.messages());
+        }
+    }
+
+    pub fn derivatives(&self) -> Vec<f64> {
+        let n = continuous_states::<T::M>().len();
+        let mut dx = vec![f64::NAN; n];
+        let status = unsafe { (T::API3.fmi3GetContinuousStateDerivatives)(self.c, dx.as_mut_ptr(), n) };
+        assert_eq!(status, OK, "{:?}", self.log.messages());
+        dx
+    }
+
+    /// Model Exchange in Continuous-Time Mode: `n` explicit Euler steps of
+    /// at most `h` from the FMU's own time and states, stepping onto the
+    /// time event `next_event` and handling it (and any the FMU asks for
+    /// at a completed step) as an importer does. Returns the next time event.
+    pub fn integrate(&self, n: usize, h: f64, mut next_event: Option<f64>) -> Option<f64> {
+        let api = self.api();
+        let mut t = self.time();
+        let mut x = self.states();
+        let k = x.len();
+        for _ in 0..n {
+            let dx = self.derivatives();
+            let target = next_event.map_or(t + h, |e| e.min(t + h));
+            for (x, d) in x.iter_mut().zip(&dx) {
+                *x += (target - t) * d;
+            }
+            t = target;
+            let (mut enter, mut terminate) = (true, true);
+            unsafe {
+                assert_eq!((api.fmi3SetTime)(self.c, t), OK);
+                assert_eq!((api.fmi3SetContinuousStates)(self.c, x.as_ptr(), k), OK);
+                assert_eq!(
+                    (api.fmi3CompletedIntegratorStep)(self.c, false, &mut enter, &mut terminate),
+                    OK
+                );
+            }
+            assert!(!terminate, "{:?}", self.log.messages());
+            if enter || next_event == Some(t) {
+                assert_eq!(unsafe { (api.fmi3EnterEventMode)(self.c) }, OK);
+                next_event = update_discrete_states(self);
+                assert!(
+                    next_event.is_none_or(|e| e > t),
+                    "the next event {next_event:?} is after {t}"
+                );
+                assert_eq!(unsafe { (api.fmi3EnterContinuousTimeMode)(self.c) }, OK);
+                x = self.states();
+            }
+        }
+        next_event
     }
 }
 
@@ -292,7 +398,7 @@ pub fn driven_to_in<T: Target>(kind: Kind, state: Reached3, config: &fmu_framewo
     fmu
 }
 
-fn update_discrete_states<T: Target>(fmu: &Fmu3<T>) -> Option<f64> {
+pub(crate) fn update_discrete_states<T: Target>(fmu: &Fmu3<T>) -> Option<f64> {
     let (mut need, mut stop, mut nominals, mut values, mut defined, mut next) = (true, true, true, true, true, 0.0);
     let status = unsafe {
         (fmu.api().fmi3UpdateDiscreteStates)(

@@ -94,6 +94,7 @@ macro_rules! suite {
             arguments::capabilities_match_the_calls,
             configurations::declared_configurations_are_valid,
             configurations::fmu_states_resume_in_every_configuration,
+            configurations::fmi3_fmu_states_resume_in_every_configuration,
             no_alloc::the_counter_counts,
             no_alloc::do_step_allocates_nothing,
             no_alloc::get_and_set_allocate_nothing,
