@@ -18,6 +18,12 @@
 //!   a live instance is logged with the function's name; no panic was caught
 //!   inside (no "internal error"); a refused call changed no value of the
 //!   instance; every Real handed out by an fmi2OK call is finite.
+//! - [`fmi3_call_sequence`]: the same over the FMI 3.0 functions.
+//!
+//! Both instantiate in the defaults or in a configuration the model declares
+//! ([`configuration_of`]: the upper bits of a byte that held one flag before
+//! configurations existed, so old inputs decode to the same calls), and
+//! [`fuzz_sequences_in_every_configuration`] runs hand-made sequences in each.
 //!
 //! A fuzz target's input is one byte that picks the function (even:
 //! [`deserialize_state`], odd: [`call_sequence`]) and that function's input
@@ -155,6 +161,90 @@ pub fn fuzz_pseudo_random_inputs<T: Target>() {
     }
     for input in pseudo_random(0x5eed_0003, 200, 400) {
         fmi3_call_sequence::<T>(&input);
+    }
+}
+
+/// Hand-made inputs of [`call_sequence`] and [`fmi3_call_sequence`] that
+/// pick each configuration in turn ([`configuration_of`]; the defaults, then
+/// every one the model declares) and, in it, initialize, step, take an FMU
+/// state, step on, restore it (in FMI 3.0 also serialized and deserialized)
+/// and step again, in Co-Simulation and in Model Exchange, under the
+/// harness's checks after every call. Random inputs rarely get that far in
+/// a configuration; these make sure every run of the suite does, and they
+/// document the encoding of a configuration's choice.
+pub fn fuzz_sequences_in_every_configuration<T: Target>() {
+    let roles = crate::Roles::of::<T>();
+    // fmi3GetFloat64 of up to five outputs (value-reference bytes below 250
+    // are the variables' indices).
+    let outputs: Vec<u8> = roles
+        .outputs
+        .iter()
+        .filter_map(|&vr| u8::try_from(vr).ok())
+        .filter(|&b| b < 250)
+        .take(5)
+        .collect();
+    let mut get_outputs = vec![26, 0, outputs.len() as u8, 0];
+    get_outputs.extend(&outputs);
+    get_outputs.push(1); // nValues = the count
+    for k in 0..=T::M::CONFIGURATIONS.len() as u8 {
+        let flags = k << 1;
+        assert_eq!(
+            configuration_of::<T>(flags).map(|c| c.name),
+            k.checked_sub(1).map(|i| T::M::CONFIGURATIONS[usize::from(i)].name)
+        );
+        // FMI 2.0 Co-Simulation: instantiate (CS, the GUID, no resources,
+        // loggingOn off in configuration k), fmi2SetupExperiment(0, ..),
+        // enter and exit initialization, then steps of 1e-3 from the FMU's
+        // time around an FMU state taken and set.
+        let step2 = [46, 0, 2, 4, 0];
+        let mut fmi2 = vec![0, 2, 2, 3, flags, 25, 0, 0, 0, 0, 0, 0, 26, 0, 27, 0];
+        fmi2.extend(step2.repeat(20));
+        fmi2.extend([38, 0, 2]); // fmi2GetFMUstate into a new slot
+        fmi2.extend(step2.repeat(20));
+        fmi2.extend([39, 0, 2]); // fmi2SetFMUstate of it
+        fmi2.extend(step2.repeat(20));
+        fmi2.extend([28, 0]); // fmi2Terminate
+        call_sequence::<T>(&fmi2);
+        // FMI 3.0: instantiate (the token), fmi3EnterInitializationMode
+        // (start 0, no stop, no tolerance), fmi3ExitInitializationMode.
+        let init3 = [21, 0, 0, 0, 0, 0, 0, 22, 0];
+        // The four runs: to the state, past it, from it restored, from its copy.
+        let state3 = |runs: &[Vec<u8>; 4]| {
+            let mut d = runs[0].clone();
+            d.extend([31, 0, 0]); // fmi3GetFMUState
+            d.extend(&runs[1]);
+            d.extend([31, 0, 1, 1]); // fmi3SetFMUState of it
+            d.extend(&runs[2]);
+            d.extend([31, 0, 3, 0, 31, 0, 4, 0]); // serialized, deserialized
+            d.extend([31, 0, 1, 1]); // fmi3SetFMUState of the copy
+            d.extend(&runs[3]);
+            d.extend(&get_outputs);
+            d.extend([24, 0]); // fmi3Terminate
+            d
+        };
+        // Co-Simulation: steps of 1e-3 from the FMU's time.
+        let mut cs = vec![0, flags, 1];
+        cs.extend(init3);
+        let steps = [38, 0, 1, 4, 0].repeat(20);
+        cs.extend(state3(&[steps.clone(), steps.clone(), steps.clone(), steps]));
+        fmi3_call_sequence::<T>(&cs);
+        if !capabilities::<T::M>().model_exchange {
+            continue;
+        }
+        // Model Exchange: the event iteration, Continuous-Time Mode, then
+        // at t = i/64 s the time, the derivatives, a completed step.
+        let mut me = vec![0, flags | 1, 1];
+        me.extend(init3);
+        me.extend([33, 0, 34, 0, 0]);
+        let run = |from: u8| {
+            let mut d = Vec::new();
+            for i in from..from + 10 {
+                d.extend([35, 0, 20, i, 0, 37, 0, 1, 0, 39, 0, 1]);
+            }
+            d
+        };
+        me.extend(state3(&[run(1), run(11), run(11), run(11)]));
+        fmi3_call_sequence::<T>(&me);
     }
 }
 
@@ -620,16 +710,26 @@ fn instantiate<T: Target>(input: &mut Reader<T>, slaves: &mut Vec<Slave<T>>) {
     let flags = input.u8();
     let logging_on = flags & 1 == 1;
     if let Some(slave) = Slave::new(fmu_type, &guid, resources.as_deref(), logging_on) {
-        let configs = T::M::CONFIGURATIONS;
-        if let Some(config) = usize::from(flags >> 1)
-            .checked_rem(configs.len() + 1)
-            .and_then(|k| k.checked_sub(1))
-            .map(|k| &configs[k])
-        {
+        if let Some(config) = configuration_of::<T>(flags) {
             slave.configure(config);
         }
         slaves.push(slave);
     }
+}
+
+/// The configuration an instantiation's flag byte picks with its upper
+/// seven bits, k = (byte >> 1) mod (1 + the model's configurations): None
+/// (the defaults) for k = 0, else the k-th of [`Model::CONFIGURATIONS`].
+/// Its lowest bit is the flag the byte held before configurations existed
+/// (loggingOn in [`call_sequence`], Model Exchange in
+/// [`fmi3_call_sequence`]), so every input decodes to the same calls as
+/// before; a model without configurations always gets its defaults.
+pub fn configuration_of<T: Target>(flags: u8) -> Option<&'static fmu_framework::Configuration> {
+    let configs = T::M::CONFIGURATIONS;
+    usize::from(flags >> 1)
+        .checked_rem(configs.len() + 1)
+        .and_then(|k| k.checked_sub(1))
+        .map(|k| &configs[k])
 }
 
 /// A count and the arrays of a get or set call: the arrays may be NULL.
@@ -1116,6 +1216,18 @@ impl<T: Target> Slave3<T> {
         }
     }
 
+    /// Sets the values of `config` (before initialization), each accepted.
+    fn configure(&self, config: &fmu_framework::Configuration) {
+        for &(name, value) in config.values {
+            let vr = crate::importer::vr::<T>(name);
+            let status = match T::M::variables()[vr as usize].ty() {
+                Type::Real => unsafe { (T::API3.fmi3SetFloat64)(self.c, &vr, 1, &value, 1) },
+                Type::Integer => unsafe { (T::API3.fmi3SetInt32)(self.c, &vr, 1, &(value as i32), 1) },
+            };
+            assert_eq!(status, OK, "{}: {name} = {value}", config.name);
+        }
+    }
+
     fn free(mut self) {
         for mut s in self.states.drain(..).step_by(2) {
             unsafe { (T::API3.fmi3FreeFMUState)(self.c, &mut s) };
@@ -1129,7 +1241,8 @@ impl<T: Target> Slave3<T> {
 /// [`call_sequence`] after each: fmi3OK or fmi3Error (fmi3DoStep may also
 /// warn or discard), an fmi3Error logged with the function's name, no panic
 /// caught inside, a refused call changes no value, every Float64 handed out
-/// by an fmi3OK is finite.
+/// by an fmi3OK is finite. An instance is configured before initialization
+/// as the byte of its interface says ([`configuration_of`]).
 pub fn fmi3_call_sequence<T: Target>(data: &[u8]) {
     use crate::fmi3::{Fmu3, Kind, Log3};
     let mut input = Reader::<T>::new(data);
@@ -1140,7 +1253,10 @@ pub fn fmi3_call_sequence<T: Target>(data: &[u8]) {
         let op = input.u8();
         if op < 8 || slaves.is_empty() {
             if slaves.len() < 3 {
-                let kind = if input.bool() {
+                // The byte of the interface: its upper bits pick the
+                // configuration, as loggingOn's do in `call_sequence`.
+                let flags = input.u8();
+                let kind = if flags & 1 == 1 {
                     Kind::ModelExchange
                 } else {
                     Kind::CoSimulation
@@ -1158,13 +1274,17 @@ pub fn fmi3_call_sequence<T: Target>(data: &[u8]) {
                         "a refused instantiation is logged"
                     );
                 } else {
-                    slaves.push(Slave3 {
+                    let slave = Slave3 {
                         c,
                         log,
                         states: Vec::new(),
                         serialized: Vec::new(),
                         _target: PhantomData,
-                    });
+                    };
+                    if let Some(config) = configuration_of::<T>(flags) {
+                        slave.configure(config);
+                    }
+                    slaves.push(slave);
                 }
             }
             continue;

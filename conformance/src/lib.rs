@@ -122,6 +122,7 @@ macro_rules! suite {
             fmi3::fmi3_four_threads_equal_four_serial_runs,
             fuzz::fuzz_regressions,
             fuzz::fuzz_pseudo_random_inputs,
+            fuzz::fuzz_sequences_in_every_configuration,
         );
     };
 }
