@@ -120,7 +120,7 @@ pub fn fmu_states_resume_in_every_configuration<T: Target>() {
 /// into a state updates it in place, bit for bit. A configuration the
 /// model refuses in Model Exchange (BallScrewEHSA's extensions are
 /// Co-Simulation only) must be refused at fmi3ExitInitializationMode with
-/// fmi3Error and a message; it has no state to resume.
+/// fmi3Error and a message naming Model Exchange; it has no state to resume.
 pub fn fmi3_fmu_states_resume_in_every_configuration<T: Target>() {
     let configs: Vec<&Configuration> = every::<T>().collect();
     let mut me_resumed = 0;
@@ -154,8 +154,9 @@ fn fmi3_resumes<T: Target>(kind: Kind, config: &Configuration, next: &Configurat
             ERROR if kind == Kind::ModelExchange && config.name != DEFAULT.name => {
                 let log = fmu.log.messages();
                 assert!(
-                    log.iter().any(|m| m.starts_with("fmi3ExitInitializationMode")),
-                    "{what}: refused without a message: {log:?}"
+                    log.iter()
+                        .any(|m| m.starts_with("fmi3ExitInitializationMode") && m.contains("Model Exchange")),
+                    "{what}: refused without a message saying it is Model Exchange's limit: {log:?}"
                 );
                 return false;
             }
