@@ -12,8 +12,11 @@
 //! bisection bracket to 1e-13 s, after which the step goes on in the next regime. The energies are
 //! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential.
 //!
-//! With a coil inductance the current is a state of `xi` too. Not yet here
-//! (see the issue): the power-flow efficiency model.
+//! With a coil inductance the current is a state of `xi` too. With the
+//! power-flow efficiency model each direction of the power through the
+//! gearhead and the screw is a regime of its own (its inertance and force
+//! per current), left where the motor's or the screw's torque changes sign
+//! against the velocity.
 
 use super::Params;
 use nalgebra::SMatrix;
@@ -39,7 +42,8 @@ type Row = SMatrix<f64, 1, N>;
 /// The extensions' parameters. [`Extensions::OFF`] is the paper's model.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Extensions {
-    /// 0: the paper's efficiency model; 1: power flow (not implemented yet).
+    /// 0: the paper's efficiency model; 1: power flow (lossless kinematics,
+    /// each efficiency applied in the direction the power flows).
     pub efficiency_model: i32,
     /// Back-driving efficiency of the ball screw (efficiency model 1).
     pub eta_b_back: f64,
@@ -141,9 +145,6 @@ impl Extensions {
         if !(0..=2).contains(&self.load_type) {
             return Err(format!("load_type = {} must be 0, 1 or 2", self.load_type));
         }
-        if self.efficiency_model == 1 {
-            return Err("efficiency_model = 1 (power flow) is not implemented yet".into());
-        }
         Ok(())
     }
 }
@@ -161,20 +162,40 @@ pub struct Regime {
     /// Bridge conducting with the current's sign, +1 or -1; 0: blocking.
     /// Always +1 for the plain resistor.
     pub conduct: i8,
+    /// Efficiency model 1: the power through the gearhead flows toward the
+    /// generator (+1) or back from the rotor (-1); 0: no power flows (stuck,
+    /// or efficiency model 0).
+    pub gear: i8,
+    /// As `gear`, through the ball screw (+1: from the rod).
+    pub screw: i8,
 }
 
 impl Regime {
     /// The `mode` output: `slide + 2` (1 sliding down, 2 stuck, 3 sliding up),
     /// plus 10 times the stop (`stop + 2`, `+ 3` when clipped: 1 lower, 2
     /// free, 3 upper, 4 and 0 upper and lower clipped), plus 100 times
-    /// `conduct + 2` (1, 3 conducting either way, 2 blocking).
+    /// `conduct + 2` (1, 3 conducting either way, 2 blocking), plus 1000
+    /// times the gearhead's and 10000 times the screw's power direction
+    /// (efficiency model 1: 1 toward the generator, 2 back-driven; 0 when no
+    /// power flows, stuck or in efficiency model 0, so that those codes are
+    /// below 1000).
     pub fn code(&self) -> i32 {
         let stop = match (self.stop, self.clipped) {
             (1, true) => 4,
             (-1, true) => 0,
             (s, _) => i32::from(s) + 2,
         };
-        i32::from(self.slide) + 2 + 10 * stop + 100 * (i32::from(self.conduct) + 2)
+        let power = |direction: i8| match direction {
+            1 => 1,
+            -1 => 2,
+            _ => 0,
+        };
+        i32::from(self.slide)
+            + 2
+            + 10 * stop
+            + 100 * (i32::from(self.conduct) + 2)
+            + 1000 * power(self.gear)
+            + 10000 * power(self.screw)
     }
 }
 
@@ -213,12 +234,25 @@ pub struct Snapshot {
 #[derive(Clone, Copy, Debug)]
 struct Coefficients {
     m: f64,
+    /// Efficiency model 0: `m_eq`; 1: the smallest mass of the regimes
+    /// (for the longest step).
     m_eq: f64,
     k: f64,
-    /// EMF per stroke velocity `k_e G`, V s/m.
+    /// EMF per stroke velocity `k_e G` (efficiency model 1: `k_e k_g / d`), V s/m.
     emf: f64,
-    /// Force per current `k_t G`, N/A.
+    /// Force per current `k_t G` (efficiency model 1: the lossless
+    /// `k_t k_g / d`, scaled per regime), N/A.
     force_per_current: f64,
+    /// Efficiency model 1.
+    power_flow: bool,
+    /// The rotor's and the screw side's inertia at the stroke, lossless:
+    /// `J_m k_g^2 / d^2` and `(J_g + J_b) / d^2`, kg.
+    motor_inertance: f64,
+    screw_inertance: f64,
+    /// Gearhead and screw factors `e_g`, `e_b` (`F_t = e_b (e_g T_m k_g +
+    /// ...) / d`) forward and back: `1 / eta`, `eta_back`.
+    gear_factors: [f64; 2],
+    screw_factors: [f64; 2],
     /// Series resistance of the conducting circuit, Ohm.
     r_circuit: f64,
     /// Bridge threshold: 2 V_d (plus V_bat), V.
@@ -292,6 +326,8 @@ struct Piece {
     g_v: Mat,
     g_i: Mat,
     g_in: Mat,
+    /// `integral z' I` (efficiency model 1 with an inductance; else zero).
+    g_vi: Mat,
 }
 
 /// A piece's key: its regime, its length and the load it was made for.
@@ -360,8 +396,9 @@ impl PieceCache {
 }
 
 /// The most exits a regime has: two each for sticking (break away either
-/// way), the stops (hit either side, or leave and clip) and the bridge.
-const MAX_EXITS: usize = 6;
+/// way), the stops (hit either side, or leave and clip) and the bridge, and
+/// while sliding the halt and the two power directions.
+const MAX_EXITS: usize = 8;
 
 /// A regime's exits with their rows, in fixed storage.
 #[derive(Clone, Copy, Debug)]
@@ -410,6 +447,10 @@ enum Exit {
     Open(i8),
     /// Conducting: the current reaches 0.
     Close,
+    /// Efficiency model 1: the power through the gearhead, or the screw,
+    /// changes direction.
+    Gear,
+    Screw,
 }
 
 impl ExtendedHarvester {
@@ -429,6 +470,8 @@ impl ExtendedHarvester {
                 stop: 0,
                 clipped: false,
                 conduct: 1,
+                gear: 0,
+                screw: 0,
             },
             energies: Energies::default(),
             switches: 0,
@@ -446,12 +489,29 @@ impl ExtendedHarvester {
             1 => (p.r_int + self.r_load, 2.0 * self.ext.v_d),
             _ => (p.r_int + self.ext.r_bat, 2.0 * self.ext.v_d + self.ext.v_bat),
         };
+        let d = p.screw_coefficient();
+        let power_flow = self.ext.efficiency_model == 1;
+        let (motor_inertance, screw_inertance) = (p.j_m * p.k_g * p.k_g / (d * d), (p.j_g + p.j_b) / (d * d));
+        let gear_factors = [1.0 / p.eta_g, self.ext.eta_g_back];
+        let screw_factors = [1.0 / p.eta_b, self.ext.eta_b_back];
+        // The back factors are the smallest (eta <= 1): the lightest regime.
+        let lightest = p.m + screw_factors[1] * (gear_factors[1] * motor_inertance + screw_inertance);
+        let (m_eq, g) = if power_flow {
+            (lightest, p.k_g / d)
+        } else {
+            (p.equivalent_mass(), g)
+        };
         Coefficients {
             m: p.m,
-            m_eq: p.equivalent_mass(),
+            m_eq,
             k: p.k,
             emf: p.k_e * g,
             force_per_current: p.k_t * g,
+            power_flow,
+            motor_inertance,
+            screw_inertance,
+            gear_factors,
+            screw_factors,
             r_circuit,
             threshold,
             l_coil: self.ext.l_coil,
@@ -503,13 +563,82 @@ impl ExtendedHarvester {
         r
     }
 
+    /// The mass `m + b` the rod's acceleration moves and the transmission's
+    /// force per current in `regime`: efficiency model 0's `m_eq` and `k_t G`;
+    /// in model 1 `F_t = e_b (e_g (k_t I + J_m w_m') k_g + (J_g + J_b) w_s') / d`
+    /// with the gearhead's and the screw's factors `e` of the directions the
+    /// power flows in (lossless, 1, where none flows).
+    fn transmission(c: &Coefficients, regime: Regime) -> (f64, f64) {
+        if !c.power_flow {
+            return (c.m_eq, c.force_per_current);
+        }
+        let factor = |direction: i8, factors: [f64; 2]| match direction {
+            1 => factors[0],
+            -1 => factors[1],
+            _ => 1.0,
+        };
+        let (e_g, e_b) = (
+            factor(regime.gear, c.gear_factors),
+            factor(regime.screw, c.screw_factors),
+        );
+        let inertance = e_b * (e_g * c.motor_inertance + c.screw_inertance);
+        (c.m + inertance, e_b * e_g * c.force_per_current)
+    }
+
+    /// Efficiency model 1: the motor's torque `k_t I + J_m w_m'` and the
+    /// screw's `T_g + (J_g + J_b) w_s'` in `regime`, as rows, each scaled to a
+    /// force at the rod (times `k_g / d` and `1 / d`, positive factors).
+    fn torques(&self, c: &Coefficients, regime: Regime) -> (Row, Row) {
+        let a = self.acceleration(c, regime);
+        let motor = self.current(c, regime.conduct) * c.force_per_current + a * c.motor_inertance;
+        let e_g = match regime.gear {
+            1 => c.gear_factors[0],
+            -1 => c.gear_factors[1],
+            _ => 1.0,
+        };
+        (motor, motor * e_g + a * c.screw_inertance)
+    }
+
+    /// Efficiency model 1, sliding in `regime.slide`'s direction: the power
+    /// directions that hold at `xi`. The rod's equation with the transmission
+    /// force continuous and increasing in `z''` has one solution, so one
+    /// combination is consistent; at a switch the torque that changed sign is
+    /// 0 to rounding, so each combination is judged 1e-9 s ahead on its own
+    /// exact solution (its margins and their rates), which makes the choice
+    /// the one that holds just after the switch.
+    fn resolve_power(&self, c: &Coefficients, mut regime: Regime, xi: &Vec10) -> Regime {
+        if !c.power_flow {
+            return regime;
+        }
+        if regime.slide == 0 {
+            (regime.gear, regime.screw) = (0, 0);
+            return regime;
+        }
+        const AHEAD: f64 = 1e-9;
+        let slide = f64::from(regime.slide);
+        let mut best = (f64::NEG_INFINITY, regime);
+        for (gear, screw) in [(1, 1), (-1, -1), (-1, 1), (1, -1)] {
+            let r = Regime { gear, screw, ..regime };
+            let (motor, screw_torque) = self.torques(c, r);
+            let rate = self.matrix(c, r) * xi;
+            let ahead =
+                |row: Row, direction: i8| slide * f64::from(direction) * ((row * xi)[0] + AHEAD * (row * rate)[0]);
+            let margin = ahead(motor, gear).min(ahead(screw_torque, screw));
+            if margin > best.0 {
+                best = (margin, r);
+            }
+        }
+        best.1
+    }
+
     /// The force at rest that would move the rod: `-k z - F_stop - m y''`.
     fn driving_force(&self, c: &Coefficients, regime: Regime) -> Row {
         let mut r = -Self::base_acceleration(c) * c.m;
         r[Z] -= c.k;
         if c.l_coil > 0.0 {
-            // A current through the coil keeps its torque at rest.
-            r[I] -= c.force_per_current;
+            // A current through the coil keeps its torque at rest (with no
+            // power flowing: the lossless force in efficiency model 1).
+            r[I] -= Self::transmission(c, regime).1;
         }
         if regime.stop != 0 && !regime.clipped {
             let mut stop = self.stop_force(regime.stop);
@@ -524,15 +653,16 @@ impl ExtendedHarvester {
         if regime.slide == 0 {
             return Row::zeros();
         }
+        let (m_eq, force_per_current) = Self::transmission(c, regime);
         let mut f = -Self::base_acceleration(c) * c.m;
         f[Z] -= c.k;
         f[V] -= self.ext.c_v;
         f[ONE] -= f64::from(regime.slide) * self.ext.f_c;
-        f -= self.current(c, regime.conduct) * c.force_per_current;
+        f -= self.current(c, regime.conduct) * force_per_current;
         if regime.stop != 0 && !regime.clipped {
             f -= self.stop_force(regime.stop);
         }
-        f / c.m_eq
+        f / m_eq
     }
 
     fn matrix(&self, c: &Coefficients, regime: Regime) -> Mat {
@@ -572,6 +702,19 @@ impl ExtendedHarvester {
                 g[V] = -f64::from(regime.slide);
                 out.push((Exit::Halt, g));
             }
+        } else if c.power_flow && regime.slide != 0 {
+            // The velocity's sign sets the power directions: its reversal
+            // is a switch without friction too.
+            let mut g = Row::zeros();
+            g[V] = -f64::from(regime.slide);
+            out.push((Exit::Halt, g));
+        }
+        if c.power_flow && regime.slide != 0 {
+            // Leave when a torque turns against its power direction.
+            let (motor, screw) = self.torques(c, regime);
+            let slide = f64::from(regime.slide);
+            out.push((Exit::Gear, -motor * (slide * f64::from(regime.gear))));
+            out.push((Exit::Screw, -screw * (slide * f64::from(regime.screw))));
         }
         if self.ext.stroke_max > 0.0 {
             let s = self.ext.stroke_max;
@@ -626,6 +769,8 @@ impl ExtendedHarvester {
             stop: 0,
             clipped: false,
             conduct: 1,
+            gear: 0,
+            screw: 0,
         };
         if s > 0.0 && z.abs() > s {
             r.stop = z.signum() as i8;
@@ -651,17 +796,23 @@ impl ExtendedHarvester {
             } else {
                 drive.signum() as i8
             };
+        } else if c.power_flow {
+            // No friction, at rest: the rod sets off the way it is driven.
+            let drive = (self.driving_force(&c, Regime { slide: 0, ..r }) * xi)[0];
+            r.slide = if drive < 0.0 { -1 } else { 1 };
         } else {
             // No friction: the direction is immaterial.
             r.slide = 1;
         }
-        r
+        self.resolve_power(&c, r, xi)
     }
 
     /// The regime after `exit` at `xi`.
     fn switch(&self, c: &Coefficients, exit: Exit, xi: &Vec10) -> Regime {
         let mut r = self.regime;
         match exit {
+            // Without friction (efficiency model 1 only): the rod reverses.
+            Exit::Halt if self.ext.f_s == 0.0 => r.slide = -r.slide,
             Exit::Halt => {
                 let stuck = Regime { slide: 0, ..r };
                 let drive = (self.driving_force(c, stuck) * xi)[0];
@@ -684,8 +835,11 @@ impl ExtendedHarvester {
             Exit::Unclip => r.clipped = false,
             Exit::Open(side) => r.conduct = side,
             Exit::Close => r.conduct = 0,
+            Exit::Gear | Exit::Screw => {}
         }
-        r
+        // Any switch may move the acceleration (a stop's damping, sticking)
+        // and with it the torques: the power directions afresh.
+        self.resolve_power(c, r, xi)
     }
 
     /// Every instantaneous quantity the FMU reports, in the current regime.
@@ -748,11 +902,19 @@ impl ExtendedHarvester {
             0.0
         };
         let magnetic = 0.5 * c.l_coil * self.current * self.current;
-        0.5 * c.m * body * body + 0.5 * c.k * self.z * self.z + 0.5 * (c.m_eq - c.m) * self.v * self.v + stop + magnetic
+        // The rotating parts' J_m w_m^2 / 2 + (J_g + J_b) w_s^2 / 2: with
+        // lossless kinematics in efficiency model 1, else the paper's b.
+        let rotating = if c.power_flow {
+            c.motor_inertance + c.screw_inertance
+        } else {
+            c.m_eq - c.m
+        };
+        0.5 * c.m * body * body + 0.5 * c.k * self.z * self.z + 0.5 * rotating * self.v * self.v + stop + magnetic
     }
 
-    /// The quadratic forms of the energies in `regime`: `v^2` and the base's power.
-    fn forms(&self, c: &Coefficients, regime: Regime) -> [Mat; 3] {
+    /// The quadratic forms of the energies in `regime`: `v^2`, `I^2` (the
+    /// state's), the base's power and `v I` (the state's).
+    fn forms(&self, c: &Coefficients, regime: Regime) -> [Mat; 4] {
         let (mut e_v, mut e_i) = (Row::zeros(), Row::zeros());
         e_v[V] = 1.0;
         e_i[I] = 1.0;
@@ -761,14 +923,16 @@ impl ExtendedHarvester {
             e_v.transpose() * e_v,
             e_i.transpose() * e_i,
             symmetric(&body_acc, &Self::base_velocity(c)) * c.m,
+            symmetric(&e_v, &e_i),
         ]
     }
 
     /// `exp(M tau)` and `integral v^2`, `integral I^2` (the state's; with an
-    /// inductance) and the base's work over `tau` from `xi`, with one Van
-    /// Loan exponential: the moments `W = integral xi xi^T` of the
-    /// trajectory, whose trace against each form is its integral.
-    fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> (Mat, [f64; 3]) {
+    /// inductance), the base's work and `integral v I` (the state's) over
+    /// `tau` from `xi`, with one Van Loan exponential: the moments
+    /// `W = integral xi xi^T` of the trajectory, whose trace against each
+    /// form is its integral.
+    fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> (Mat, [f64; 4]) {
         let (phi_t, w) = van_loan(&m.transpose(), &(xi * xi.transpose()), tau);
         let integrals = self.forms(c, regime).map(|q| q.component_mul(&w).sum());
         (phi_t.transpose(), integrals)
@@ -780,7 +944,7 @@ impl ExtendedHarvester {
         if let Some(slot) = self.cache.find(&key) {
             return slot;
         }
-        let [q_v, q_i, q_in] = self.forms(c, regime);
+        let [q_v, q_i, q_in, q_vi] = self.forms(c, regime);
         let (phi, g_v) = van_loan(m, &q_v, tau);
         let g_i = if c.l_coil > 0.0 {
             van_loan(m, &q_i, tau).1
@@ -788,7 +952,22 @@ impl ExtendedHarvester {
             Mat::zeros()
         };
         let (_, g_in) = van_loan(m, &q_in, tau);
-        self.cache.insert(key, Piece { phi, g_v, g_i, g_in })
+        // The transmission's loss takes `integral v I` of the current state.
+        let g_vi = if c.l_coil > 0.0 && c.power_flow {
+            van_loan(m, &q_vi, tau).1
+        } else {
+            Mat::zeros()
+        };
+        self.cache.insert(
+            key,
+            Piece {
+                phi,
+                g_v,
+                g_i,
+                g_in,
+                g_vi,
+            },
+        )
     }
 
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
@@ -812,7 +991,12 @@ impl ExtendedHarvester {
                 let slot = self.piece(&c, &m, regime, length);
                 let piece = self.cache.piece(slot);
                 let quadratic = |g: &Mat| (g * xi).dot(&xi);
-                let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in)];
+                let integrals = [
+                    quadratic(&piece.g_v),
+                    quadratic(&piece.g_i),
+                    quadratic(&piece.g_in),
+                    quadratic(&piece.g_vi),
+                ];
                 (piece.phi * xi, integrals)
             } else {
                 let (phi, integrals) = self.integrals(&c, &m, regime, &xi, length);
@@ -865,8 +1049,8 @@ impl ExtendedHarvester {
 
     /// Adds the energies of a piece of length `tau` in the current regime,
     /// given its integrals of `v^2` and of the base's power.
-    fn accumulate(&mut self, c: &Coefficients, start: &Vec10, end: &Vec10, tau: f64, integrals: [f64; 3]) {
-        let [v2, i2_state, e_in] = integrals;
+    fn accumulate(&mut self, c: &Coefficients, start: &Vec10, end: &Vec10, tau: f64, integrals: [f64; 4]) {
+        let [v2, i2_state, e_in, vi_state] = integrals;
         let r = self.regime;
         let (dz, z0, z1) = (end[Z] - start[Z], start[Z], end[Z]);
         let e = &mut self.energies;
@@ -886,6 +1070,25 @@ impl ExtendedHarvester {
             }
         }
         let inductive = c.l_coil > 0.0;
+        if c.power_flow && r.slide != 0 {
+            // The transmission's loss: F_t z' less the generator's k_t k_g I z' / d
+            // and the rotating parts' power (J_m k_g^2 + J_g + J_b) z' z'' / d^2,
+            // `(b_r - b) integral z' z'' + (k_r - k) integral z' I`.
+            let (m_r, k_r) = Self::transmission(c, r);
+            let lossless = c.motor_inertance + c.screw_inertance;
+            let vi = if inductive {
+                vi_state
+            } else if r.conduct != 0 {
+                // I = (K v - D chi) / R.
+                (c.emf * v2 - c.threshold * f64::from(r.conduct) * dz) / c.r_circuit
+            } else {
+                0.0
+            };
+            let (v0, v1) = (start[V], end[V]);
+            self.energies.e_friction +=
+                (m_r - c.m - lossless) * 0.5 * (v1 * v1 - v0 * v0) + (k_r - c.force_per_current) * vi;
+        }
+        let e = &mut self.energies;
         if r.conduct != 0 && (r.slide != 0 || inductive) {
             let (k, d, chi) = (c.emf, c.threshold, f64::from(r.conduct));
             let (i2, i_abs) = if inductive {
@@ -1077,6 +1280,33 @@ mod tests {
         ..Extensions::OFF
     };
 
+    /// Power flow alone, the paper's efficiencies forward with Extensions::OFF's
+    /// back-driving ones (0.9 screw, 0.7 gearhead).
+    const POWER: Extensions = Extensions {
+        efficiency_model: 1,
+        ..Extensions::OFF
+    };
+    /// Power flow behind the bridge into the battery: no current in a band
+    /// about z' = 0, where only the rotating inertia's torque is transmitted
+    /// and both torques change sign together with z''.
+    const POWER_BATTERY: Extensions = Extensions {
+        efficiency_model: 1,
+        load_type: 2,
+        ..Extensions::OFF
+    };
+    const POWER_COIL_BATTERY: Extensions = Extensions {
+        efficiency_model: 1,
+        l_coil: 0.01,
+        load_type: 2,
+        ..Extensions::OFF
+    };
+    /// The transmission's losses keep the stroke within 1.2 mm.
+    const POWER_ALL: Extensions = Extensions {
+        efficiency_model: 1,
+        stroke_max: 0.0005,
+        ..ALL
+    };
+
     fn run(ext: Extensions, step: f64, duration: f64) -> ExtendedHarvester {
         let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
         h.advance_to(duration, step);
@@ -1136,6 +1366,21 @@ mod tests {
                 },
                 "load_type",
             ),
+            (
+                Extensions {
+                    efficiency_model: 1,
+                    eta_b_back: 1.5,
+                    ..Extensions::OFF
+                },
+                "eta_b_back",
+            ),
+            (
+                Extensions {
+                    efficiency_model: 2,
+                    ..Extensions::OFF
+                },
+                "efficiency_model",
+            ),
         ];
         for (ext, name) in bad {
             let why = ext.check().expect_err(name);
@@ -1151,10 +1396,12 @@ mod tests {
             COIL,
             COIL_BATTERY,
             ALL,
+            POWER,
+            POWER_ALL,
         ] {
             assert_eq!(ext.check(), Ok(()));
         }
-        assert!(Extensions::OFF.is_off() && !ALL.is_off());
+        assert!(Extensions::OFF.is_off() && !ALL.is_off() && !POWER.is_off());
     }
 
     #[test]
@@ -1198,6 +1445,10 @@ mod tests {
             ("coil", COIL),
             ("coil and battery", COIL_BATTERY),
             ("all", ALL),
+            ("power", POWER),
+            ("power and battery", POWER_BATTERY),
+            ("power, coil and battery", POWER_COIL_BATTERY),
+            ("power and all", POWER_ALL),
         ] {
             let (error, h) = imbalance(ext);
             assert!(error < 1e-9, "{name}: {error:e} of E_in = {}", h.energies.e_in);
@@ -1208,7 +1459,9 @@ mod tests {
                 "stops" => e.e_stop,
                 "bridge" => e.e_diode,
                 "battery" | "coil and battery" => e.e_bat,
-                "all" => e.e_friction.min(e.e_stop).min(e.e_bat),
+                "all" | "power and all" => e.e_friction.min(e.e_stop).min(e.e_bat),
+                // The transmission's losses are friction.
+                "power" | "power and battery" | "power, coil and battery" => e.e_friction,
                 _ => e.e_load,
             };
             assert!(sink > 0.0, "{name}: {e:?}");
@@ -1302,6 +1555,10 @@ mod tests {
             ("battery", BATTERY),
             ("coil and battery", COIL_BATTERY),
             ("all", ALL),
+            ("power", POWER),
+            ("power and battery", POWER_BATTERY),
+            ("power, coil and battery", POWER_COIL_BATTERY),
+            ("power and all", POWER_ALL),
         ] {
             let runs = [run(ext, 1e-3, 20.0), run(ext, 1e-2, 20.0), run(ext, 20.0, 20.0)];
             let scale_z = 0.05;
@@ -1344,6 +1601,8 @@ mod tests {
                     ..Extensions::OFF
                 },
             ),
+            ("power", POWER),
+            ("power_battery", POWER_BATTERY),
         ];
         let mut compared = 0;
         for (name, ext) in cases {
@@ -1374,7 +1633,7 @@ mod tests {
                 compared += 1;
             }
         }
-        assert_eq!(compared, 16);
+        assert_eq!(compared, 24);
     }
 
     #[test]
@@ -1387,7 +1646,7 @@ mod tests {
             amplitude: 0.0,
             ..Params::PAPER
         };
-        for ext in [STICKY, STOPS, COIL_BATTERY, ALL] {
+        for ext in [STICKY, STOPS, COIL_BATTERY, ALL, POWER, POWER_ALL] {
             let mut h = ExtendedHarvester::new(params, ext, Inputs::PAPER.r_load, 0.0);
             h.v_base = 4.0; // 4 cos(5 t), whose rate is the acceleration
             let start = h.stored_energy();
@@ -1405,5 +1664,166 @@ mod tests {
             // The carried base velocity follows 4 cos(5 t) to the polynomial's error.
             assert!((h.v_base - 4.0 * (25.0f64).cos()).abs() < 1e-6, "{}", h.v_base);
         }
+    }
+
+    /// The paper's parameters with the rotating inertia `j` times Table 1's.
+    fn with_inertia(j: f64) -> Params {
+        let p = Params::PAPER;
+        Params {
+            j_m: j * p.j_m,
+            j_g: j * p.j_g,
+            j_b: j * p.j_b,
+            ..p
+        }
+    }
+
+    #[test]
+    fn each_power_direction_is_a_linear_regime_of_its_own() {
+        // Table 1 at 490 Ohm by hand (d = 0.06 / 2 pi): J_m k_g^2 / d^2 =
+        // 18.9496 kg, (J_g + J_b) / d^2 = 1.38789 kg; the mass is
+        // m + e_b (e_g 18.9496 + 1.38789) and the damping e_b e_g k_t k_e k_g^2 /
+        // (d^2 R), with e = 1 / eta forward and eta_back back-driven.
+        let h = ExtendedHarvester::new(Params::PAPER, POWER, Inputs::PAPER.r_load, 0.0);
+        let c = h.coefficients();
+        for ((gear, screw), m_r, c_r) in [
+            ((1, 1), 49.49345032829418, 115.71034427227768),
+            ((-1, -1), 37.18737061655956, 57.4796920689753),
+            ((-1, 1), 39.4238252825258, 67.22771002219332),
+            ((1, -1), 45.796900030691525, 98.93234435279741),
+        ] {
+            let r = Regime {
+                slide: 1,
+                stop: 0,
+                clipped: false,
+                conduct: 1,
+                gear,
+                screw,
+            };
+            let m = h.matrix(&c, r);
+            // Rounding of a few operations on numbers given to 16 digits.
+            let close = |a: f64, b: f64| (a - b).abs() < 1e-12 * b.abs();
+            assert!(close(-m[(V, Z)], Params::PAPER.k / m_r), "{r:?}: {}", m[(V, Z)]);
+            assert!(close(-m[(V, V)], c_r / m_r), "{r:?}: {}", m[(V, V)]);
+        }
+    }
+
+    #[test]
+    fn power_flow_switches_direction_through_the_cycle() {
+        // The rotor's 19 kg at the stroke back-drive the gearhead and screw
+        // wherever it decelerates faster than the current brakes it, near
+        // each reversal: all four directions of 5 s, many times.
+        let mut h = ExtendedHarvester::new(Params::PAPER, POWER, Inputs::PAPER.r_load, 0.0);
+        let mut seen = std::collections::BTreeSet::new();
+        for _ in 0..5000 {
+            h.step(1e-3);
+            seen.insert((h.regime.slide, h.regime.gear, h.regime.screw));
+        }
+        assert!(h.switches > 100, "{}", h.switches);
+        for direction in [1, -1] {
+            assert!(seen.iter().any(|r| r.0 == direction), "{seen:?}");
+            assert!(seen.iter().any(|r| r.1 == direction), "{seen:?}");
+            assert!(seen.iter().any(|r| r.2 == direction), "{seen:?}");
+        }
+        // The mode's power digits: 1 forward, 2 back-driven.
+        let r = Regime {
+            slide: 1,
+            stop: 0,
+            clipped: false,
+            conduct: 1,
+            gear: -1,
+            screw: 1,
+        };
+        assert_eq!(r.code(), 12323);
+        assert_eq!(Regime { gear: 0, screw: 0, ..r }.code(), 323);
+    }
+
+    #[test]
+    fn lossless_power_flow_is_the_lossless_paper_model() {
+        // Every efficiency 1: both models are the same linear system, the
+        // power-flow one with its (now immaterial) switches on the way.
+        let lossless = Params {
+            eta_b: 1.0,
+            eta_g: 1.0,
+            ..Params::PAPER
+        };
+        let ext = Extensions {
+            efficiency_model: 1,
+            eta_b_back: 1.0,
+            eta_g_back: 1.0,
+            ..Extensions::OFF
+        };
+        for (name, ext, paper) in [
+            ("power", ext, Extensions::OFF),
+            (
+                "power and all",
+                Extensions {
+                    efficiency_model: 1,
+                    ..POWER_ALL
+                },
+                Extensions {
+                    efficiency_model: 0,
+                    ..POWER_ALL
+                },
+            ),
+        ] {
+            let ext = Extensions {
+                eta_b_back: 1.0,
+                eta_g_back: 1.0,
+                ..ext
+            };
+            let mut a = ExtendedHarvester::new(lossless, ext, Inputs::PAPER.r_load, 0.0);
+            let mut b = ExtendedHarvester::new(lossless, paper, Inputs::PAPER.r_load, 0.0);
+            a.advance_to(5.0, 1e-3);
+            b.advance_to(5.0, 1e-3);
+            assert!(a.switches > b.switches, "{name}");
+            // Exact integrations of one system, rounding apart (and the
+            // switches' 1e-13 s, where the regimes agree).
+            assert!((a.z - b.z).abs() < 1e-10 * 0.05, "{name}: {} vs {}", a.z, b.z);
+            assert!((a.v - b.v).abs() < 1e-10 * 2.0, "{name}: {} vs {}", a.v, b.v);
+            let (ea, eb) = (a.energies, b.energies);
+            for (x, y) in [
+                (ea.e_in, eb.e_in),
+                (ea.e_load, eb.e_load),
+                (ea.e_int, eb.e_int),
+                (ea.e_friction, eb.e_friction),
+                (ea.e_bat, eb.e_bat),
+            ] {
+                assert!((x - y).abs() < 1e-10 * eb.e_in, "{name}: {ea:?} vs {eb:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn without_rotating_inertia_power_flows_forward_in_closed_form() {
+        // J = 0: the motor's torque is k_t I = k_t K z' / R, with z' always:
+        // the power flows toward the generator, through the gearhead at
+        // 1 / eta_g and the screw at 1 / eta_b, and the rod sees the linear
+        // m z'' + c z' + k z = -m y'' with c = k_t k_e k_g^2 / (eta_g eta_b d^2 R).
+        // The closed form is the paper's with that damping and m_eq = m:
+        // eta_b' = 1, eta_g'^2 = 1 / (eta_g eta_b).
+        let p = with_inertia(0.0);
+        let r_load = Inputs::PAPER.r_load;
+        let equivalent = Params {
+            eta_b: 1.0,
+            eta_g: 1.0 / (p.eta_g * p.eta_b).sqrt(),
+            ..p
+        };
+        let exact = crate::closed_form::SineResponse::new(&equivalent, r_load);
+        let mut h = ExtendedHarvester::new(p, POWER, r_load, 0.0);
+        for i in 1..=20 {
+            h.advance_to(f64::from(i) * 0.25, 1e-3);
+            assert_eq!((h.regime.gear, h.regime.screw), (1, 1));
+            let (z, v) = exact.state(h.time);
+            // The closed form's own rounding (exponentials of 5 s) and the
+            // stepper's: 1e-10 of the scales.
+            assert!((h.z - z).abs() < 1e-10 * 0.05, "{} s: {} vs {z}", h.time, h.z);
+            assert!((h.v - v).abs() < 1e-10 * 2.0, "{} s: {} vs {v}", h.time, h.v);
+        }
+        // The transmission loses (1 / (eta_g eta_b) - 1) of what reaches the
+        // generator's circuit.
+        let e = h.energies;
+        let ratio = e.e_friction / (e.e_load + e.e_int);
+        let expected = 1.0 / (p.eta_g * p.eta_b) - 1.0;
+        assert!((ratio - expected).abs() < 1e-10 * expected, "{ratio} vs {expected}");
     }
 }

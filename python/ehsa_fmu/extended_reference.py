@@ -1,5 +1,5 @@
 """Independent reference of the extended BS-EHSA (friction with sticking, end stops, diode
-bridge and battery, coil inductance): scipy's solve_ivp at rtol 1e-12 with event functions
+bridge and battery, coil inductance, power-flow efficiency): scipy's solve_ivp at rtol 1e-12 with event functions
 for the regime switches, restarted in the new regime at each event.
 
 Restated from docs/model-notes.md, Sect. 9; nothing here comes from the Rust sources. The
@@ -20,6 +20,9 @@ from scipy.integrate import solve_ivp
 from .reference import PAPER, R_LOAD
 
 OFF = {
+    "efficiency_model": 0,
+    "eta_b_back": 0.9,
+    "eta_g_back": 0.7,
     "F_c": 0.0,
     "F_s": 0.0,
     "c_v": 0.0,
@@ -33,12 +36,16 @@ OFF = {
     "R_bat": 0.05,
 }
 
-# The cases the issue names: friction with sticking, an end stop, a battery, an inductance.
+# The cases the issue names: friction with sticking, an end stop, a battery, an inductance;
+# and the power-flow efficiency, alone and behind the bridge into the battery (where only
+# the rotor's inertia is transmitted while the bridge blocks).
 CASES = {
     "sticky": {**OFF, "F_c": 300.0, "F_s": 400.0},
     "stops": {**OFF, "stroke_max": 0.05, "k_stop": 1e6, "c_stop": 500.0},
     "battery": {**OFF, "load_type": 2},
     "coil_battery": {**OFF, "L_coil": 0.1, "load_type": 2},
+    "power": {**OFF, "efficiency_model": 1},
+    "power_battery": {**OFF, "efficiency_model": 1, "load_type": 2},
 }
 TIMES = (0.5, 1.0, 1.5, 2.0)
 COLUMNS = ("z", "v", "E_in", "E_load", "E_int", "E_friction", "E_stop", "E_diode", "E_bat")
@@ -62,6 +69,57 @@ class Model:
         self.w = 2.0 * math.pi * p["f"]
         self.a = p["A"]
         self.sticks = 0
+        self.power_flow = ext["efficiency_model"] == 1
+        self.power_switches = 0
+        if self.power_flow:
+            # Lossless kinematics: w_s = z' / d, w_m = k_g w_s, V = k_e w_m. The motor's torque
+            # T_m = k_t I + J_m w_m', the gearhead's T_g = k_g T_m / eta_g forward and
+            # k_g T_m eta_g_back back, the screw's T_s = T_g + (J_g + J_b) w_s', the rod's
+            # F_t = T_s / (d eta_b) forward and T_s eta_b_back / d back.
+            self.d_screw = d
+            self.jm, self.jgb = p["J_m"], p["J_g"] + p["J_b"]
+            self.kg, self.kt0 = p["k_g"], p["k_t"]
+            self.b = (self.jm * self.kg**2 + self.jgb) / d**2  # the rotating parts' kinetic energy
+            self.emf = p["k_e"] * self.kg / d
+            self.gear_factor = {1: 1.0 / p["eta_g"], -1: ext["eta_g_back"], 0: 1.0}
+            self.screw_factor = {1: 1.0 / p["eta_b"], -1: ext["eta_b_back"], 0: 1.0}
+
+    def transmission(self, mode):
+        """(m + inertance, force per current) of the rod's equation in `mode`."""
+        if not self.power_flow:
+            return self.m_eq, self.kt
+        d = self.d_screw
+        eg, eb = self.gear_factor[mode["gear"]], self.screw_factor[mode["screw"]]
+        # F_t = eb / d (eg k_g (k_t I + J_m k_g z'' / d) + (J_g + J_b) z'' / d).
+        inertance = eb / d * (eg * self.kg * self.jm * self.kg / d + self.jgb / d)
+        return self.m + inertance, eb / d * eg * self.kg * self.kt0
+
+    def torques(self, t, y, mode):
+        """Motor and screw torques T_m, T_s (model 1) with the mode's acceleration."""
+        d = self.d_screw
+        zdd = self.rhs(t, y, mode)[1]
+        i = self.current(y[1], y[2], mode)
+        t_m = self.kt0 * i + self.jm * self.kg * zdd / d
+        t_s = self.gear_factor[mode["gear"]] * self.kg * t_m + self.jgb * zdd / d
+        return t_m, t_s
+
+    def resolve_power(self, t, y, mode):
+        """The power directions consistent at (t, y) just after a switch: each combination
+        judged on the state an Euler step of 1e-9 s ahead in it (at a switch the torque that
+        changed sign is 0 to rounding)."""
+        if not self.power_flow:
+            return mode
+        if mode["slide"] == 0:
+            return {**mode, "gear": 0, "screw": 0}
+        best, chosen = -math.inf, None
+        for gear, screw in ((1, 1), (-1, -1), (-1, 1), (1, -1)):
+            m = {**mode, "gear": gear, "screw": screw}
+            ahead = np.asarray(y) + 1e-9 * np.asarray(self.rhs(t, y, m))
+            t_m, t_s = self.torques(t + 1e-9, ahead, m)
+            margin = min(mode["slide"] * gear * t_m, mode["slide"] * screw * t_s)
+            if margin > best:
+                best, chosen = margin, m
+        return chosen
 
     def base(self, t):
         """Base velocity and acceleration of the internal sine."""
@@ -83,7 +141,9 @@ class Model:
     def drive(self, t, z, i_state, mode):
         """The force at rest that would move the rod."""
         _, ya = self.base(t)
-        coil = self.kt * i_state if self.e["L_coil"] > 0.0 else 0.0
+        # At rest no power flows: the lossless force per current in model 1.
+        kt = self.kt0 * self.kg / self.d_screw if self.power_flow else self.kt
+        coil = kt * i_state if self.e["L_coil"] > 0.0 else 0.0
         return -self.k * z - self.stop_force(z, 0.0, mode) - self.m * ya - coil
 
     def rhs(self, t, y, mode):
@@ -91,23 +151,22 @@ class Model:
         e = self.e
         yv, ya = self.base(t)
         i = self.current(v, i_state, mode)
+        m_eq, kt = self.transmission(mode)
         if mode["slide"] == 0:
             zd, zdd = 0.0, 0.0
         else:
-            force = (
-                -self.k * z
-                - e["c_v"] * v
-                - e["F_c"] * mode["slide"]
-                - self.kt * i
-                - self.stop_force(z, v, mode)
-                - self.m * ya
-            )
-            zd, zdd = v, force / self.m_eq
+            force = -self.k * z - e["c_v"] * v - e["F_c"] * mode["slide"] - kt * i - self.stop_force(z, v, mode) - self.m * ya
+            zd, zdd = v, force / m_eq
         di = 0.0
         if e["L_coil"] > 0.0 and mode["conduct"] != 0:
             di = (self.emf * v - self.d * mode["conduct"] - self.r * i_state) / e["L_coil"]
         conducting = mode["conduct"] != 0
         p_fric = (e["F_c"] * abs(v) + e["c_v"] * v * v) if mode["slide"] != 0 else 0.0
+        if self.power_flow and mode["slide"] != 0:
+            # The transmission's loss: F_t z' less the generator's k_t I w_m and the
+            # rotating parts' power d/dt (J_m w_m^2 + (J_g + J_b) w_s^2) / 2 = b z' z''.
+            f_t = (m_eq - self.m) * zdd + kt * i
+            p_fric += f_t * v - self.kt0 * i * self.kg * v / self.d_screw - self.b * v * zdd
         if mode["stop"] != 0 and not mode["clipped"]:
             p_stop = e["c_stop"] * v * v
         elif mode["stop"] != 0:
@@ -139,6 +198,12 @@ class Model:
                 out.append(("down", lambda t, y: -self.drive(t, y[0], y[2], mode) - e["F_s"]))
             else:
                 out.append(("halt", lambda t, y: -mode["slide"] * y[1]))
+        elif self.power_flow:
+            out.append(("halt", lambda t, y: -mode["slide"] * y[1]))
+        if self.power_flow and mode["slide"] != 0:
+            sv = mode["slide"]
+            out.append(("gear", lambda t, y: -sv * mode["gear"] * self.torques(t, y, mode)[0]))
+            out.append(("screw", lambda t, y: -sv * mode["screw"] * self.torques(t, y, mode)[1]))
         s = e["stroke_max"]
         if s > 0.0:
             if mode["stop"] == 0:
@@ -168,7 +233,11 @@ class Model:
 
     def switch(self, name, t, y, mode):
         mode = dict(mode)
-        if name == "halt":
+        if name == "halt" and self.e["F_s"] == 0.0:
+            mode["slide"] = -mode["slide"]
+        elif name in ("gear", "screw"):
+            self.power_switches += 1
+        elif name == "halt":
             stuck = {**mode, "slide": 0}
             f = self.drive(t, y[0], y[2], stuck)
             mode["slide"] = 0 if abs(f) <= self.e["F_s"] else int(np.sign(f))
@@ -190,17 +259,18 @@ class Model:
         elif name == "close":
             mode["conduct"] = 0
             y[2] = 0.0
-        return mode
+        return self.resolve_power(t, y, mode)
 
     def run(self, times):
         """The state and energies at `times`, from rest at t = 0."""
         y = np.zeros(10)
-        mode = {"slide": 1, "stop": 0, "clipped": False, "conduct": 1}
+        mode = {"slide": 1, "stop": 0, "clipped": False, "conduct": 1, "gear": 0, "screw": 0}
         if self.e["load_type"] != 0:
             mode["conduct"] = 0
         if self.e["F_s"] > 0.0:
             f = self.drive(0.0, 0.0, 0.0, {**mode, "slide": 0})
             mode["slide"] = 0 if abs(f) <= self.e["F_s"] else int(np.sign(f))
+        mode = self.resolve_power(0.0, y, mode)
         t, out = 0.0, []
         for t_out in times:
             while t < t_out:
