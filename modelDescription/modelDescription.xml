@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{dd048fb5-9d2e-0c72-bdd5-4faa9218d94d}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{f5072159-c084-b713-ecba-faa04a6002f4}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="BallScrewEHSA" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -194,7 +194,7 @@
     <ScalarVariable name="load_type" valueReference="41" description="Electrical load: 0 the resistor R_load (the paper's), 1 a diode bridge into R_load, 2 a diode bridge into a battery (V_bat, R_bat)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="2"/>
     </ScalarVariable>
-    <ScalarVariable name="efficiency_model" valueReference="42" description="0: the paper's efficiencies in the kinematics; 1: power flow with back-driving efficiencies (not implemented yet: refused when initialization ends)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="efficiency_model" valueReference="42" description="0: the paper's efficiencies in the kinematics; 1: power flow: lossless kinematics, eta_g and eta_b applied to the power flowing toward the generator, eta_g_back and eta_b_back to the power flowing back" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="eta_b_back" valueReference="43" description="Back-driving efficiency of the ball screw (efficiency_model 1), in (0, 1]" causality="parameter" variability="fixed" initial="exact">
@@ -236,7 +236,7 @@
     <ScalarVariable name="E_in" valueReference="55" description="Work done by the base on the strut since initialization ended, the integral of -F_base y' (0 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_friction" valueReference="56" description="Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_friction" valueReference="56" description="Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) and, with efficiency_model 1, in the transmission (F_t v less the power reaching the generator and the rotating inertia) since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="E_stop" valueReference="57" description="Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)" causality="output" variability="continuous" initial="calculated">
@@ -248,10 +248,10 @@
     <ScalarVariable name="E_bat" valueReference="59" description="Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="E_stored" valueReference="60" description="Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_stored" valueReference="60" description="Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, or with efficiency_model 1 J_m w_m^2 / 2 + (J_g + J_b) w_s^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="61" description="Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="mode" valueReference="61" description="Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up), with efficiency_model 1 plus 1000 (gearhead) and 10000 (screw) times the power's direction (1 toward the generator, 2 back-driven, 0 none: stuck)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>

@@ -487,7 +487,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             1,
             integer_extension!(efficiency_model),
             X,
-            "0: the paper's efficiencies in the kinematics; 1: power flow with back-driving efficiencies (not implemented yet: refused when initialization ends)",
+            "0: the paper's efficiencies in the kinematics; 1: power flow: lossless kinematics, eta_g and eta_b applied to the power flowing toward the generator, eta_g_back and eta_b_back to the power flowing back",
         ),
         Variable::parameter(
             "eta_b_back",
@@ -613,7 +613,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             |e| e.energy(Energy::Friction),
             Slot::Energy(Energy::Friction),
             &[],
-            "Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) since the start",
+            "Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) and, with efficiency_model 1, in the transmission (F_t v less the power reaching the generator and the rotating inertia) since the start",
         ),
         Variable::output(
             "E_stop",
@@ -649,14 +649,14 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             |e| e.energy(Energy::Stored),
             Slot::Energy(Energy::Stored),
             &["z", "v", "v_base"],
-            "Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2",
+            "Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, or with efficiency_model 1 J_m w_m^2 / 2 + (J_g + J_b) w_s^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2",
         ),
         Variable::integer_output(
             "mode",
             |e| e.mode(),
             Slot::Mode,
             &["z", "v", "R_load", "a_base"],
-            "Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up)",
+            "Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up), with efficiency_model 1 plus 1000 (gearhead) and 10000 (screw) times the power's direction (1 toward the generator, 2 back-driven, 0 none: stuck)",
         ),
     ]
 };
@@ -1023,7 +1023,7 @@ impl Model for BallScrewEhsa {
             // The regimes' switches would be event indicators, which the
             // framework does not have yet: refused rather than integrated
             // across them wrongly.
-            Some(_) => Err("Model Exchange with the extensions on (F_c, F_s, c_v, stroke_max, L_coil, load_type) is not supported yet: their regime switches need event indicators; use Co-Simulation, which integrates them exactly".into()),
+            Some(_) => Err("Model Exchange with the extensions on (F_c, F_s, c_v, stroke_max, L_coil, load_type, efficiency_model) is not supported yet: their regime switches need event indicators; use Co-Simulation, which integrates them exactly".into()),
             None => Ok(()),
         }
     }
@@ -1089,7 +1089,8 @@ impl Model for BallScrewEhsa {
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
     /// Every extension on, at values that switch regimes many times a
     /// second (the rod sticks, hits its 0.5-mm stops, the bridge opens and
-    /// closes into the battery), and the bridge into the resistor behind
+    /// closes into the battery, the power through the gearhead and screw
+    /// turns), and the bridge into the resistor behind
     /// the coil: the conformance suite runs its allocation, thread and
     /// FMU-state checks in each (tests/extensions.rs checks they switch).
     const CONFIGURATIONS: &'static [Configuration] = &[
@@ -1107,6 +1108,7 @@ impl Model for BallScrewEhsa {
                 // strokes the friction leaves (13 mm/s).
                 ("V_bat", 1.0),
                 ("L_coil", 0.01),
+                ("efficiency_model", 1.0),
             ],
         },
         Configuration {
@@ -1161,14 +1163,20 @@ out: <code>z</code> is measured from static equilibrium.</p>
 regime, <code>c_v</code> viscous), end stops (<code>stroke_max</code>, <code>k_stop</code>,
 <code>c_stop</code>; the stop force never pulls), a diode bridge into <code>R_load</code> or a
 battery (<code>load_type</code>, <code>V_d</code>, <code>V_bat</code>, <code>R_bat</code>) and a
-coil inductance <code>L_coil</code>. With any of them on, each regime is still a matrix
+coil inductance <code>L_coil</code>, and the power-flow efficiency model
+(<code>efficiency_model = 1</code>: lossless kinematics <code>w_s = z' / d</code>,
+<code>w_m = k_g w_s</code>, <code>V_emf = k_e w_m</code>; the gearhead passes
+<code>k_g T_m / &eta;_g</code> while the power flows toward the generator and
+<code>k_g T_m &eta;_g_back</code> while the rotor drives back, the screw likewise with
+<code>&eta;_b</code>, <code>&eta;_b_back</code>; each of the four directions is a linear
+regime, switched where the motor's or the screw's torque changes sign against the velocity; at
+zero power, stuck, the transmission is lossless). With any of them on, each regime is still a matrix
 exponential and the switches between regimes are located on the exact solution (to about
 1e-13 s). <code>E_in = &int; -F_base y' dt</code> is balanced by <code>E_load + E_int +
 E_friction + E_stop + E_diode + E_bat + E_stored - E_stored(0)</code> (with
 <code>k_t = k_e</code>); <code>mode</code> says which regime holds (0 without extensions).
 With extensions on: Co-Simulation only (Model Exchange is refused when initialization ends),
-no output or directional derivatives, and <code>efficiency_model = 1</code> is not implemented
-yet.</p>
+and no output or directional derivatives.</p>
 <h3>Using it</h3>
 <p>With the start values this is the paper's headline case (hard spring, 24 kg, 10 mm at 6.81 Hz,
 490 &Omega;). Set <code>A = 0</code> and drive <code>y_base</code>, <code>v_base</code>,

@@ -24,6 +24,9 @@ fn bad_single_values_are_refused_named_and_not_applied() {
         ("k_stop", f64::NAN, "must be finite"),
         ("L_coil", -1e-3, "must be >= 0"),
         ("eta_g_back", 1.2, "must be in (0, 1]"),
+        ("eta_g_back", -0.1, "must be in (0, 1]"),
+        ("eta_b_back", 0.0, "must be in (0, 1]"),
+        ("eta_b_back", 1.01, "must be in (0, 1]"),
     ] {
         let fmu = Fmu::instantiate("bad");
         assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
@@ -39,6 +42,13 @@ fn bad_single_values_are_refused_named_and_not_applied() {
     let fmu = Fmu::instantiate("bad");
     assert_eq!(set_integer(&fmu, "load_type", 3), ERROR);
     assert!(fmu.log.last().contains("load_type = 3"), "{}", fmu.log.last());
+    let fmu = Fmu::instantiate("bad");
+    assert_eq!(set_integer(&fmu, "efficiency_model", 2), ERROR);
+    assert!(
+        fmu.log.last().contains("efficiency_model = 2"),
+        "{}",
+        fmu.log.last()
+    );
 }
 
 /// Sets `reals` and `integers`, then ends initialization: fmi2Error with a
@@ -83,11 +93,6 @@ fn bad_combinations_are_refused_when_initialization_ends() {
     // F_s = 0 (no sticking) with Coulomb friction is F_s < F_c too.
     refused_together(&[("F_c", 20.0)], &[], &["F_s = 0", "at least F_c"]);
     refused_together(&[("stroke_max", 0.05)], &[], &["k_stop = 0", "stroke_max = 0.05"]);
-    refused_together(
-        &[],
-        &[("efficiency_model", 1)],
-        &["efficiency_model = 1", "not implemented"],
-    );
 }
 
 fn get_integer(fmu: &Fmu, name: &str) -> i32 {
@@ -180,7 +185,7 @@ type Case = (
 
 /// The cases of physics/tests/data/extended_reference.txt
 /// (python/ehsa_fmu/extended_reference.py).
-const REFERENCE_CASES: [Case; 4] = [
+const REFERENCE_CASES: [Case; 6] = [
     ("sticky", &[("F_c", 300.0), ("F_s", 400.0)], &[]),
     (
         "stops",
@@ -189,6 +194,12 @@ const REFERENCE_CASES: [Case; 4] = [
     ),
     ("battery", &[], &[("load_type", 2)]),
     ("coil_battery", &[("L_coil", 0.1)], &[("load_type", 2)]),
+    ("power", &[], &[("efficiency_model", 1)]),
+    (
+        "power_battery",
+        &[],
+        &[("efficiency_model", 1), ("load_type", 2)],
+    ),
 ];
 
 #[test]
@@ -233,7 +244,7 @@ fn the_fmu_agrees_with_the_scipy_reference() {
             compared += 1;
         }
     }
-    assert_eq!(compared, 16);
+    assert_eq!(compared, 24);
 }
 
 #[test]
@@ -373,6 +384,7 @@ fn the_declared_configurations_switch_regimes_within_the_suites_runs() {
     // must switch within the first second for the checks to cover the switching paths. Each
     // digit of `mode` (rod, stop, bridge) must take more than one value.
     use fmu_framework::Model;
+    const INTEGERS: [&str; 2] = ["load_type", "efficiency_model"];
     let configs = ballscrew_ehsa::BallScrewEhsa::CONFIGURATIONS;
     assert!(configs.iter().any(|c| c.name == "all extensions on"));
     for config in configs {
@@ -380,12 +392,12 @@ fn the_declared_configurations_switch_regimes_within_the_suites_runs() {
             .values
             .iter()
             .copied()
-            .filter(|(n, _)| *n != "load_type")
+            .filter(|(n, _)| !INTEGERS.contains(n))
             .collect();
         let integers: Vec<(&str, i32)> = config
             .values
             .iter()
-            .filter(|(n, _)| *n == "load_type")
+            .filter(|(n, _)| INTEGERS.contains(n))
             .map(|&(n, x)| (n, x as i32))
             .collect();
         let fmu = extended(&reals, &integers);
@@ -412,6 +424,35 @@ fn the_declared_configurations_switch_regimes_within_the_suites_runs() {
                 "{}: rod or stop never switch: {modes:?}",
                 config.name
             );
+            // The power through the gearhead and the screw: forward,
+            // back-driven (and none while stuck).
+            assert!(
+                digits(3) > 2 && digits(4) > 2,
+                "{}: the power's direction never turns: {modes:?}",
+                config.name
+            );
         }
     }
+}
+
+#[test]
+fn power_flow_balances_and_shows_its_directions_in_the_mode() {
+    // efficiency_model 1 alone, 2 s at 1 ms: the transmission's losses are
+    // E_friction, the rotor's kinetic energy is in E_stored.
+    let fmu = extended(&[], &[("efficiency_model", 1)]);
+    let stored0 = fmu.get("E_stored");
+    let mut power_digits = std::collections::BTreeSet::new();
+    for _ in 0..2000 {
+        fmu.run(1, 1e-3);
+        let mode = get_integer(&fmu, "mode");
+        power_digits.insert((mode / 1000 % 10, mode / 10000));
+    }
+    // Forward and back-driven through each, at least both together.
+    assert!(power_digits.contains(&(1, 1)) && power_digits.contains(&(2, 2)), "{power_digits:?}");
+    let sinks = ["E_load", "E_int", "E_friction"].iter().map(|n| fmu.get(n)).sum::<f64>();
+    let e_in = fmu.get("E_in");
+    assert!(fmu.get("E_friction") > 0.1 * e_in, "{}", fmu.get("E_friction"));
+    // The physics crate's bound for the balance over 20 s.
+    let error = (sinks + fmu.get("E_stored") - stored0 - e_in).abs();
+    assert!(error < 1e-9 * e_in, "{error:e} of {e_in}");
 }

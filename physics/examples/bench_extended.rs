@@ -6,7 +6,8 @@
 //!
 //! A 20-s run from rest at 1-ms steps, best and median of several repetitions,
 //! for the linear stepper (the paper's model, what the FMU runs today), the
-//! extended stepper with everything off, each extension alone and all together.
+//! extended stepper with everything off, each extension alone and all together,
+//! and the power-flow efficiency model alone, behind the battery and with all.
 //! The issue asks for at most 5x the linear model with the extensions on.
 
 use ehsa_physics::extended::{ExtendedHarvester, Extensions};
@@ -82,6 +83,36 @@ fn main() {
                 f_s: 400.0,
                 c_v: 50.0,
                 stroke_max: 0.0015,
+                k_stop: 1e6,
+                c_stop: 500.0,
+                load_type: 2,
+                l_coil: 0.01,
+                ..off
+            },
+        ),
+        (
+            "power flow",
+            Extensions {
+                efficiency_model: 1,
+                ..off
+            },
+        ),
+        (
+            "power flow, battery",
+            Extensions {
+                efficiency_model: 1,
+                load_type: 2,
+                ..off
+            },
+        ),
+        (
+            "all with power flow",
+            Extensions {
+                efficiency_model: 1,
+                f_c: 300.0,
+                f_s: 400.0,
+                c_v: 50.0,
+                stroke_max: 0.0005,
                 k_stop: 1e6,
                 c_stop: 500.0,
                 load_type: 2,

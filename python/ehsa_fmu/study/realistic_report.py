@@ -214,7 +214,7 @@ def write(folder, *, fig3_rows, optimum_rows, efficiency_rows, reference, timing
         f"- **battery**: `load_type = 2`, `V_bat = {rl.V_BAT:g} V`, `V_d = {rl.V_D:g} V` per diode (two conduct), "
         f"`R_bat = {rl.R_BAT:g} Ω` (a 12-V pack's internal resistance; R_int = 10.2 Ω dominates the circuit);\n"
         "- friction and coil inductance stay off, and the efficiencies stay in the kinematics "
-        "(`efficiency_model = 0`: the power-flow model, 1, is not implemented in the FMU yet).\n"
+        "(`efficiency_model = 0`, the paper's, which this study keeps; the power-flow model, 1, is opt-in).\n"
     )
     w(
         f"Run: {runs} simulations on {runner_description}; "
