@@ -44,11 +44,7 @@ fn bad_single_values_are_refused_named_and_not_applied() {
     assert!(fmu.log.last().contains("load_type = 3"), "{}", fmu.log.last());
     let fmu = Fmu::instantiate("bad");
     assert_eq!(set_integer(&fmu, "efficiency_model", 2), ERROR);
-    assert!(
-        fmu.log.last().contains("efficiency_model = 2"),
-        "{}",
-        fmu.log.last()
-    );
+    assert!(fmu.log.last().contains("efficiency_model = 2"), "{}", fmu.log.last());
 }
 
 /// Sets `reals` and `integers`, then ends initialization: fmi2Error with a
@@ -185,7 +181,7 @@ type Case = (
 
 /// The cases of physics/tests/data/extended_reference.txt
 /// (python/ehsa_fmu/extended_reference.py).
-const REFERENCE_CASES: [Case; 6] = [
+const REFERENCE_CASES: [Case; 7] = [
     ("sticky", &[("F_c", 300.0), ("F_s", 400.0)], &[]),
     (
         "stops",
@@ -195,10 +191,11 @@ const REFERENCE_CASES: [Case; 6] = [
     ("battery", &[], &[("load_type", 2)]),
     ("coil_battery", &[("L_coil", 0.1)], &[("load_type", 2)]),
     ("power", &[], &[("efficiency_model", 1)]),
+    ("power_battery", &[], &[("efficiency_model", 1), ("load_type", 2)]),
     (
-        "power_battery",
-        &[],
-        &[("efficiency_model", 1), ("load_type", 2)],
+        "power_sticky_coil",
+        &[("F_c", 300.0), ("F_s", 400.0), ("L_coil", 0.1)],
+        &[("efficiency_model", 1)],
     ),
 ];
 
@@ -244,7 +241,7 @@ fn the_fmu_agrees_with_the_scipy_reference() {
             compared += 1;
         }
     }
-    assert_eq!(compared, 24);
+    assert_eq!(compared, 28);
 }
 
 #[test]
@@ -448,8 +445,14 @@ fn power_flow_balances_and_shows_its_directions_in_the_mode() {
         power_digits.insert((mode / 1000 % 10, mode / 10000));
     }
     // Forward and back-driven through each, at least both together.
-    assert!(power_digits.contains(&(1, 1)) && power_digits.contains(&(2, 2)), "{power_digits:?}");
-    let sinks = ["E_load", "E_int", "E_friction"].iter().map(|n| fmu.get(n)).sum::<f64>();
+    assert!(
+        power_digits.contains(&(1, 1)) && power_digits.contains(&(2, 2)),
+        "{power_digits:?}"
+    );
+    let sinks = ["E_load", "E_int", "E_friction"]
+        .iter()
+        .map(|n| fmu.get(n))
+        .sum::<f64>();
     let e_in = fmu.get("E_in");
     assert!(fmu.get("E_friction") > 0.1 * e_in, "{}", fmu.get("E_friction"));
     // The physics crate's bound for the balance over 20 s.

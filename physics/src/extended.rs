@@ -814,7 +814,12 @@ impl ExtendedHarvester {
             // Without friction (efficiency model 1 only): the rod reverses.
             Exit::Halt if self.ext.f_s == 0.0 => r.slide = -r.slide,
             Exit::Halt => {
-                let stuck = Regime { slide: 0, ..r };
+                let stuck = Regime {
+                    slide: 0,
+                    gear: 0,
+                    screw: 0,
+                    ..r
+                };
                 let drive = (self.driving_force(c, stuck) * xi)[0];
                 r.slide = if drive.abs() <= self.ext.f_s {
                     0
@@ -991,12 +996,13 @@ impl ExtendedHarvester {
                 let slot = self.piece(&c, &m, regime, length);
                 let piece = self.cache.piece(slot);
                 let quadratic = |g: &Mat| (g * xi).dot(&xi);
-                let integrals = [
-                    quadratic(&piece.g_v),
-                    quadratic(&piece.g_i),
-                    quadratic(&piece.g_in),
-                    quadratic(&piece.g_vi),
-                ];
+                // integral v I only where it is made (power flow with a coil).
+                let vi = if c.power_flow && c.l_coil > 0.0 {
+                    quadratic(&piece.g_vi)
+                } else {
+                    0.0
+                };
+                let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in), vi];
                 (piece.phi * xi, integrals)
             } else {
                 let (phi, integrals) = self.integrals(&c, &m, regime, &xi, length);
@@ -1603,6 +1609,14 @@ mod tests {
             ),
             ("power", POWER),
             ("power_battery", POWER_BATTERY),
+            (
+                "power_sticky_coil",
+                Extensions {
+                    l_coil: 0.1,
+                    efficiency_model: 1,
+                    ..STICKY
+                },
+            ),
         ];
         let mut compared = 0;
         for (name, ext) in cases {
@@ -1633,7 +1647,7 @@ mod tests {
                 compared += 1;
             }
         }
-        assert_eq!(compared, 24);
+        assert_eq!(compared, 28);
     }
 
     #[test]

@@ -37,8 +37,8 @@ OFF = {
 }
 
 # The cases the issue names: friction with sticking, an end stop, a battery, an inductance;
-# and the power-flow efficiency, alone and behind the bridge into the battery (where only
-# the rotor's inertia is transmitted while the bridge blocks).
+# and the power-flow efficiency, alone, behind the bridge into the battery (where only the
+# rotor's inertia is transmitted while the bridge blocks) and with sticking and a coil.
 CASES = {
     "sticky": {**OFF, "F_c": 300.0, "F_s": 400.0},
     "stops": {**OFF, "stroke_max": 0.05, "k_stop": 1e6, "c_stop": 500.0},
@@ -46,6 +46,8 @@ CASES = {
     "coil_battery": {**OFF, "L_coil": 0.1, "load_type": 2},
     "power": {**OFF, "efficiency_model": 1},
     "power_battery": {**OFF, "efficiency_model": 1, "load_type": 2},
+    # Sticking with the coil's current holding a torque at rest (no power flows there).
+    "power_sticky_coil": {**OFF, "efficiency_model": 1, "F_c": 300.0, "F_s": 400.0, "L_coil": 0.1},
 }
 TIMES = (0.5, 1.0, 1.5, 2.0)
 COLUMNS = ("z", "v", "E_in", "E_load", "E_int", "E_friction", "E_stop", "E_diode", "E_bat")
