@@ -157,7 +157,14 @@ class Model:
         if mode["slide"] == 0:
             zd, zdd = 0.0, 0.0
         else:
-            force = -self.k * z - e["c_v"] * v - e["F_c"] * mode["slide"] - kt * i - self.stop_force(z, v, mode) - self.m * ya
+            force = (
+                -self.k * z
+                - e["c_v"] * v
+                - e["F_c"] * mode["slide"]
+                - kt * i
+                - self.stop_force(z, v, mode)
+                - self.m * ya
+            )
             zd, zdd = v, force / m_eq
         di = 0.0
         if e["L_coil"] > 0.0 and mode["conduct"] != 0:

@@ -39,11 +39,16 @@ def test_the_reference_balances_its_energy():
         def stored(t, z, v, i):
             yv, _ = model.base(t)
             over = max(abs(z) - ext["stroke_max"], 0.0) if ext["stroke_max"] > 0.0 else 0.0
+            # model.b: the rotating parts' inertance (lossless with efficiency_model 1).
             kinetic = 0.5 * p["m"] * (yv + v) ** 2 + 0.5 * model.b * v * v
             return kinetic + 0.5 * p["k"] * z * z + 0.5 * ext["k_stop"] * over**2 + 0.5 * ext["L_coil"] * i * i
 
         gained = stored(2.0, z, v, model.final_current) - stored(0.0, 0.0, 0.0, 0.0)
         assert abs(sum(sinks) + gained - e_in) < 1e-9 * e_in, name
+        if ext["efficiency_model"] == 1:
+            # The power through gearhead and screw turns about each reversal (27 cycles in
+            # 2 s at 6.81 Hz): a reference that never switched would check one direction only.
+            assert model.power_switches > 20, (name, model.power_switches)
 
 
 def test_sticking_happens_in_the_friction_case():
