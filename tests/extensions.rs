@@ -193,9 +193,9 @@ const REFERENCE_CASES: [Case; 7] = [
     ("power", &[], &[("efficiency_model", 1)]),
     ("power_battery", &[], &[("efficiency_model", 1), ("load_type", 2)]),
     (
-        "power_sticky_coil",
+        "power_sticky_coil_battery",
         &[("F_c", 300.0), ("F_s", 400.0), ("L_coil", 0.1)],
-        &[("efficiency_model", 1)],
+        &[("efficiency_model", 1), ("load_type", 2)],
     ),
 ];
 

@@ -1610,9 +1610,10 @@ mod tests {
             ("power", POWER),
             ("power_battery", POWER_BATTERY),
             (
-                "power_sticky_coil",
+                "power_sticky_coil_battery",
                 Extensions {
                     l_coil: 0.1,
+                    load_type: 2,
                     efficiency_model: 1,
                     ..STICKY
                 },

@@ -38,7 +38,7 @@ OFF = {
 
 # The cases the issue names: friction with sticking, an end stop, a battery, an inductance;
 # and the power-flow efficiency, alone, behind the bridge into the battery (where only the
-# rotor's inertia is transmitted while the bridge blocks) and with sticking and a coil.
+# rotor's inertia is transmitted while the bridge blocks) and with sticking, a coil and the bridge.
 CASES = {
     "sticky": {**OFF, "F_c": 300.0, "F_s": 400.0},
     "stops": {**OFF, "stroke_max": 0.05, "k_stop": 1e6, "c_stop": 500.0},
@@ -46,8 +46,16 @@ CASES = {
     "coil_battery": {**OFF, "L_coil": 0.1, "load_type": 2},
     "power": {**OFF, "efficiency_model": 1},
     "power_battery": {**OFF, "efficiency_model": 1, "load_type": 2},
-    # Sticking with the coil's current holding a torque at rest (no power flows there).
-    "power_sticky_coil": {**OFF, "efficiency_model": 1, "F_c": 300.0, "F_s": 400.0, "L_coil": 0.1},
+    # Sticking with the coil's current, decaying through the bridge, holding a torque at rest
+    # (where no power flows).
+    "power_sticky_coil_battery": {
+        **OFF,
+        "efficiency_model": 1,
+        "F_c": 300.0,
+        "F_s": 400.0,
+        "L_coil": 0.1,
+        "load_type": 2,
+    },
 }
 TIMES = (0.5, 1.0, 1.5, 2.0)
 COLUMNS = ("z", "v", "E_in", "E_load", "E_int", "E_friction", "E_stop", "E_diode", "E_bat")
@@ -73,6 +81,12 @@ class Model:
         self.sticks = 0
         self.power_flow = ext["efficiency_model"] == 1
         self.power_switches = 0
+        # The state at an event is the solver's dense output, whose error grows with its step. In
+        # the case with sticking, coil and bridge the steps grew long enough for an error of 1e-7
+        # of E_in in E_friction at 0.5 s (the same events at the same times, but 1e-12 when
+        # restarted every 10 ms): with the power-flow model the steps are held to 1 ms, a 147th
+        # of the period (all its cases then agree with the exact stepper to 4e-10 of the scales).
+        self.max_step = 1e-3 if self.power_flow else math.inf
         if self.power_flow:
             # Lossless kinematics: w_s = z' / d, w_m = k_g w_s, V = k_e w_m. The motor's torque
             # T_m = k_t I + J_m w_m', the gearhead's T_g = k_g T_m / eta_g forward and
@@ -301,6 +315,7 @@ class Model:
                     atol=1e-14,
                     events=events or None,
                     args=(mode,),
+                    max_step=self.max_step,
                 )
                 if sol.status == 1:
                     k = next(j for j, te in enumerate(sol.t_events) if len(te))
