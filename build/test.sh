@@ -1,19 +1,23 @@
 #!/usr/bin/env bash
 # The whole test suite, stage by stage: the Debian packages it needs; the
-# Python environment, the cross toolchains and cargo-fuzz (these three
-# installs in the background); rustfmt, clippy, rustdoc, `cargo fmu`, ruff;
-# the other platforms' binaries and their tests under wine and qemu-user
-# (build/cross/test.sh); the Rust tests (the conformance suite on every FMU);
-# the load/unload leak cycles (and valgrind); a fuzz smoke run (in the
-# background) and the Python tests that load the packaged FMUs (which then
-# carry every platform's binary) through fmpy. Every stage runs even after
-# one fails; a summary of all of them comes last, and the exit status is
-# non-zero if any failed. Each stage's output is also kept in
-# target/test-logs/<stage>.log.
+# Python environment and the cross toolchains (installed in the background);
+# rustfmt, clippy, rustdoc, `cargo fmu`, ruff; the other platforms' binaries
+# and their tests under wine and qemu-user (build/cross/test.sh); the Rust
+# tests (the conformance suite on every FMU, its fuzz functions included:
+# pseudo-random inputs, the regressions, sequences in every configuration);
+# the load/unload leak cycles (and valgrind); the Python tests that load the
+# packaged FMUs (which then carry every platform's binary) through fmpy.
+# Every stage runs even after one fails; a summary of all of them comes last,
+# and the exit status is non-zero if any failed. Each stage's output is also
+# kept in target/test-logs/<stage>.log.
 #
-# The fuzz smoke run needs the nightly toolchain (skipped, and said so, without
-# it) and installs cargo-fuzz into ~/.cargo/bin when it is missing (see
-# fuzz/smoke.sh).
+# FUZZ_SMOKE=1 adds the coverage-guided libFuzzer run of every FMU's target
+# (fuzz/smoke.sh, beside pytest: 15 s each, with AddressSanitizer), which
+# needs the nightly toolchain (skipped, and said so, without it) and installs
+# cargo-fuzz into ~/.cargo/bin when it is missing. Its instrumented build
+# takes 7.5 minutes on the 2-core machine, which CI's 45 minutes do not
+# leave: CI runs the fuzz functions through cargo test, and fuzzing
+# campaigns run fuzz/smoke.sh (README.md, Fuzzing).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 logs=target/test-logs
@@ -28,8 +32,9 @@ fi
 # the 43 test binaries takes less time.
 export CARGO_PROFILE_DEV_DEBUG=line-tables-only
 
+fuzz_smoke="${FUZZ_SMOKE:-0}"
 names=() statuses=() details=() times=()
-total=14
+total=$((fuzz_smoke == 1 ? 14 : 12))
 index=0
 passed=0 failed=0
 
@@ -155,7 +160,7 @@ cross_platforms="${CROSS_PLATFORMS:-win64 aarch64-linux}"
 background "Python environment" bash build/venv.sh tests
 # shellcheck disable=SC2086 # (the platforms are words)
 background "cross toolchains" bash build/cross/setup.sh --run $cross_platforms
-background "cargo-fuzz" bash fuzz/smoke.sh --install-only
+[ "$fuzz_smoke" = 1 ] && background "cargo-fuzz" bash fuzz/smoke.sh --install-only
 stage "rustfmt" cargo fmt --all -- --check
 stage "clippy" cargo clippy --workspace --all-targets --quiet -- -D warnings
 stage "rustdoc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
@@ -176,12 +181,14 @@ finish "cross toolchains"
 stage "cross platforms" env CROSS_PLATFORMS="$cross_platforms" bash build/cross/test.sh
 stage "cargo test" cargo test --workspace
 stage "leak cycles" bash build/valgrind_cycles.sh
-# The fuzz targets' build and their runs beside pytest, which keeps one core
-# busy.
-finish "cargo-fuzz"
-background "fuzz smoke" env FUZZ_SECONDS=15 bash fuzz/smoke.sh
+if [ "$fuzz_smoke" = 1 ]; then
+    # The fuzz targets' build and their runs beside pytest, which keeps one
+    # core busy.
+    finish "cargo-fuzz"
+    background "fuzz smoke" env FUZZ_SECONDS=15 bash fuzz/smoke.sh
+fi
 stage "pytest" python_stage python -m pytest tests/python
-finish "fuzz smoke"
+[ "$fuzz_smoke" = 1 ] && finish "fuzz smoke"
 
 echo >&2
 echo "== test.sh summary (logs in $logs/)" >&2

@@ -36,10 +36,9 @@ CYCLES=${LEAK_CYCLES:-1000}
 VALGRIND_CYCLES=${VALGRIND_CYCLES:-5}
 VALGRIND=${VALGRIND:-valgrind}
 LOGS=target/valgrind_cycles
-# The loader in the dev profile, which `cargo test --workspace` has built
-# before this in the test command (a release build would take half a minute
-# of fat LTO); the FMUs' binaries it loads are the packaged release ones.
-BIN=target/debug/dlopen_cycles
+# The loader in release: unoptimised, it made the valgrind phase take 138 s
+# instead of about 35 s, more than its build's half minute of fat LTO.
+BIN=target/release/dlopen_cycles
 mkdir -p "$LOGS"
 
 fail() { # message, log file
@@ -57,7 +56,7 @@ shopt -s nullglob
 if [ $# -gt 0 ]; then FMUS=("$@"); else FMUS=(target/fmu/*.fmu target/fmu/fmi3/*.fmu); fi
 [ ${#FMUS[@]} -gt 0 ] || { echo "no target/fmu/*.fmu: run \`cargo fmu\` first" >&2; exit 1; }
 
-cargo build --quiet -p fmu_conformance --bin dlopen_cycles >"$LOGS/build.log" 2>&1 ||
+cargo build --release --quiet -p fmu_conformance --bin dlopen_cycles >"$LOGS/build.log" 2>&1 ||
     fail "leak cycles: building dlopen_cycles failed" "$LOGS/build.log"
 
 # (a) The exact heap and RSS checks, without valgrind.

@@ -10,9 +10,12 @@
 #     aarch64-darwin, each checked as a file (format, architecture, exactly
 #     linux64's exports, the libraries it needs; Mach-O: minimum macOS,
 #     install name, code signature);
-#  3. the Rust test suites (physics, FMI API, the conformance suite of every
-#     FMU, the importer tests) as `cargo test --target x86_64-pc-windows-gnu`
-#     under wine and `--target aarch64-unknown-linux-gnu` under qemu-user;
+#  3. the Rust test suites as `cargo test --target x86_64-pc-windows-gnu`
+#     under wine (all of the workspace's) and `--target
+#     aarch64-unknown-linux-gnu` under qemu-user (the conformance suite of
+#     every FMU, the caught panics, the FMI API, the extensions, the
+#     physics' closed forms: the crates' own unit tests are left to linux64
+#     and win64);
 #  4. tests/c/fmu_loader.c (tests/c/harness.c on a loaded binary) built with
 #     each platform's C compiler and run on the binary from the packaged
 #     BallScrewEHSA.fmu: the headline case, 20 s at 1 ms; each platform's
@@ -133,26 +136,24 @@ for platform in "${runnable[@]}"; do
     # Unoptimised code runs at full speed under wine; under qemu-user it made
     # the suites take 9 minutes, and opt-level 1 takes one.
     level=0
-    exclude=(--exclude fmu-packager)
-    extra=()
+    # Each selection is one cargo test run: win64 runs every suite of the
+    # workspace (the FMU importers' platform), aarch64-linux what depends on
+    # the platform: every FMU's conformance suite, the FFI's caught panics
+    # (unwinding), the FMI API and the extensions through it, the physics'
+    # closed forms, and below the C harness's bit-for-bit P_avg. The crates'
+    # own unit tests (the solvers' internals, which cost most of the build and
+    # half the time under qemu) run on linux64 and win64. tests/importer's
+    # fmu-runner (crates.io, 0.4.4) predates FMI 2.0.4: on aarch64 it would
+    # open binaries/linux64 (x86_64), not aarch64-linux.
+    selections=("--tests --workspace --exclude fmu-packager")
     if [ "$platform" = aarch64-linux ]; then
         level="${CROSS_TEST_OPT_LEVEL:-1}"
-        # tests/importer's fmu-runner (crates.io, 0.4.4) predates FMI 2.0.4:
-        # on aarch64 it opens binaries/linux64 (x86_64), not aarch64-linux.
-        # The C harness below loads the aarch64-linux binary of the FMU.
-        exclude+=(--exclude fmu-importer-tests)
-        # The physics crate's unit tests (the solvers' internals) and its
-        # allocation test took 98 s of the 195 s under qemu; they run on
-        # linux64 and win64. Here its closed-form tests (physics/tests/
-        # physics.rs) run, beside every FMU's conformance suite and the
-        # C harness's bit-for-bit P_avg.
-        exclude+=(--exclude ehsa_physics)
-        extra=(-p ehsa_physics --test physics)
+        selections=("-p fmu_conformance --tests" "-p fmu_framework --test caught_panics"
+            "-p ballscrew_ehsa --test fmi_api --test extensions" "-p ehsa_physics --test physics")
     fi
     log="$work/test-$platform.log"
     : >"$log"
-    for selection in "--tests --workspace ${exclude[*]}" "${extra[*]}"; do
-        [ -n "$selection" ] || continue
+    for selection in "${selections[@]}"; do
         # (word splitting of the selection is meant)
         # shellcheck disable=SC2086
         CARGO_PROFILE_DEV_OPT_LEVEL=$level timed "cargo test on $platform (opt-level $level): ${selection}" "$log.part" \
