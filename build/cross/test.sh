@@ -141,8 +141,8 @@ for platform in "${runnable[@]}"; do
     # the platform: every FMU's conformance suite, the FFI's caught panics
     # (unwinding), the FMI API and the extensions through it, the physics'
     # closed forms, and below the C harness's bit-for-bit P_avg. The crates'
-    # own unit tests (the solvers' internals, which cost most of the build and
-    # half the time under qemu) run on linux64 and win64. tests/importer's
+    # own unit tests (the solvers' internals: 104 s of the 550 s under qemu,
+    # build and run) run on linux64 and win64. tests/importer's
     # fmu-runner (crates.io, 0.4.4) predates FMI 2.0.4: on aarch64 it would
     # open binaries/linux64 (x86_64), not aarch64-linux.
     selections=("--tests --workspace --exclude fmu-packager")
