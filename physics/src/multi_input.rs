@@ -623,14 +623,10 @@ mod tests {
         assert!(err < 1e-12, "{err:e}");
     }
 
-    #[test]
-    fn steps_a_few_bits_off_the_cached_one_equal_fresh_exponentials() {
-        // Communication points far from 0 make the steps t_(i+1) - t_i differ
-        // from 1 ms in the last bits (here by up to ~1e-13 s): the cached
-        // exponential with its series correction against a fresh
-        // exponential per step (a clone starts with an empty cache).
+    /// [`two_dof`] on an ISO 8608 road (50 cosines), pushed by one force.
+    fn two_dof_on_an_iso_road() -> MultiInput {
         let (mass, damping, stiffness) = two_dof();
-        let system = MultiInputSystem::new(&MultiInput {
+        MultiInput {
             mass,
             damping,
             stiffness,
@@ -640,7 +636,16 @@ mod tests {
                 b_rd: vec![0.0, 0.0],
             }],
             forces: vec![vec![-1.0, 1.0]],
-        });
+        }
+    }
+
+    #[test]
+    fn steps_a_few_bits_off_the_cached_one_equal_fresh_exponentials() {
+        // Communication points far from 0 make the steps t_(i+1) - t_i differ
+        // from 1 ms in the last bits (here by up to ~1e-13 s): the cached
+        // exponential with its series correction against a fresh
+        // exponential per step (a clone starts with an empty cache).
+        let system = MultiInputSystem::new(&two_dof_on_an_iso_road());
         let mut cached = system.clone();
         let (mut x, mut y) = ([0.0; 4], [0.0; 4]);
         let t0 = 1000.3;
@@ -675,18 +680,7 @@ mod tests {
         // Steps that differ from the first in the last bits (t far from 0)
         // use its exponential with a correction: a copy must use the same
         // one, not that of its own first step, to give the same bits.
-        let (mass, damping, stiffness) = two_dof();
-        let input = MultiInput {
-            mass,
-            damping,
-            stiffness,
-            channels: vec![Channel {
-                road: Road::iso8608(2, 20.0, 3, 0.011, 2.83, 50),
-                b_r: vec![0.0, 2e5],
-                b_rd: vec![0.0, 0.0],
-            }],
-            forces: vec![vec![-1.0, 1.0]],
-        };
+        let input = two_dof_on_an_iso_road();
         let mut run = MultiInputSystem::new(&input);
         let step = |s: &mut MultiInputSystem, x: &mut [f64; 4], i: usize| {
             let (a, b) = (1000.3 + i as f64 * 1e-3, 1000.3 + (i + 1) as f64 * 1e-3);
