@@ -230,6 +230,24 @@ pub struct Snapshot {
     pub mode: i32,
 }
 
+/// The rates of the state in the current regime ([`ExtendedHarvester::rates`]):
+/// `z'`, `v'`, the coil current's, and the power of each energy.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rates {
+    pub velocity: f64,
+    pub acceleration: f64,
+    /// Of the coil current (0 without an inductance).
+    pub current: f64,
+    /// `-F_base y'`, the base's power.
+    pub input: f64,
+    pub load: f64,
+    pub internal: f64,
+    pub friction: f64,
+    pub stop: f64,
+    pub diode: f64,
+    pub bat: f64,
+}
+
 /// Constants of the model shared by all regimes.
 #[derive(Clone, Copy, Debug)]
 struct Coefficients {
@@ -399,6 +417,9 @@ impl PieceCache {
 /// way), the stops (hit either side, or leave and clip) and the bridge, and
 /// while sliding the halt and the two power directions.
 const MAX_EXITS: usize = 8;
+
+/// How many exit guards [`ExtendedHarvester::exit_guards`] reports.
+pub const EXIT_SLOTS: usize = MAX_EXITS;
 
 /// A regime's exits with their rows, in fixed storage.
 #[derive(Clone, Copy, Debug)]
@@ -891,6 +912,120 @@ impl ExtendedHarvester {
     /// first step, once the inputs are known).
     pub fn reclassify(&mut self) {
         self.regime = self.classify(&self.xi());
+    }
+
+    /// The value of each exit's guard in the current regime, in the order of
+    /// its exits (the regime is left where one turns positive), and -1 in
+    /// the slots beyond its exits: Model Exchange's event indicators.
+    pub fn exit_guards(&self) -> [f64; EXIT_SLOTS] {
+        let c = self.coefficients();
+        let xi = self.xi();
+        let mut rows = Exits::new();
+        self.exit_rows(&c, self.regime, &mut rows);
+        let mut out = [-1.0; EXIT_SLOTS];
+        for (slot, (_, g)) in out.iter_mut().zip(rows.iter()) {
+            *slot = (g * xi)[0];
+        }
+        out
+    }
+
+    /// The state's rates in the current regime at the current state, time
+    /// and inputs: what Model Exchange integrates (the same terms the
+    /// stepper's pieces integrate exactly).
+    pub fn rates(&self) -> Rates {
+        let c = self.coefficients();
+        let xi = self.xi();
+        let r = self.regime;
+        let rate = self.matrix(&c, r) * xi;
+        let dot = |row: Row| (row * xi)[0];
+        let (z, v) = (xi[Z], xi[V]);
+        let inductive = c.l_coil > 0.0;
+        let conducting = r.conduct != 0 && (r.slide != 0 || inductive);
+        let current = if conducting {
+            dot(self.current(&c, r.conduct))
+        } else {
+            0.0
+        };
+        let mut friction = 0.0;
+        if r.slide != 0 {
+            friction = self.ext.f_c * f64::from(r.slide) * v + self.ext.c_v * v * v;
+            if c.power_flow {
+                let (m_r, k_r) = Self::transmission(&c, r);
+                let lossless = c.motor_inertance + c.screw_inertance;
+                friction += (m_r - c.m - lossless) * v * rate[V] + (k_r - c.force_per_current) * v * current;
+            }
+        }
+        let stop = match (r.stop, r.clipped) {
+            (0, _) => 0.0,
+            (side, true) => -self.ext.k_stop * (z - f64::from(side) * self.ext.stroke_max) * v,
+            (_, false) => self.ext.c_stop * v * v,
+        };
+        let (i2, i_abs) = (current * current, f64::from(r.conduct) * current);
+        let (mut load, mut diode, mut bat) = (0.0, 0.0, 0.0);
+        if conducting {
+            match self.ext.load_type {
+                0 => load = self.r_load * i2,
+                1 => {
+                    load = self.r_load * i2;
+                    diode = 2.0 * self.ext.v_d * i_abs;
+                }
+                _ => {
+                    diode = 2.0 * self.ext.v_d * i_abs;
+                    bat = self.ext.v_bat * i_abs + self.ext.r_bat * i2;
+                }
+            }
+        }
+        let body_acceleration = dot(self.acceleration(&c, r) + Self::base_acceleration(&c));
+        Rates {
+            velocity: rate[Z],
+            acceleration: rate[V],
+            current: rate[I],
+            input: c.m * body_acceleration * dot(Self::base_velocity(&c)),
+            load,
+            internal: if conducting { self.params.r_int * i2 } else { 0.0 },
+            friction,
+            stop,
+            diode,
+            bat,
+        }
+    }
+
+    /// A Model Exchange event: leaves, one after the other, every exit that
+    /// holds now or 1e-9 s ahead on the current regime's rates (the
+    /// importer's solver locates a crossing to its own tolerance, on either
+    /// side of it; the power directions are judged as far
+    /// ahead). A velocity or a current that reached 0 is set to 0, the
+    /// importer having overshot it by its tolerance. Returns whether `z`,
+    /// `v` or the current jumped.
+    pub fn event(&mut self) -> bool {
+        const AHEAD: f64 = 1e-9;
+        let c = self.coefficients();
+        let mut xi = self.xi();
+        let before = (xi[Z], xi[V], xi[I]);
+        let mut rows = Exits::new();
+        // A cascade (a stop reached and its force clipped) is short; the
+        // bound only keeps a pair of exits that undo each other finite.
+        for _ in 0..2 * EXIT_SLOTS {
+            let r = self.regime;
+            let rate = self.matrix(&c, r) * xi;
+            self.exit_rows(&c, r, &mut rows);
+            let held = rows
+                .iter()
+                .map(|&(exit, g)| (exit, (g * xi)[0] + AHEAD * (g * rate)[0]))
+                .filter(|(_, ahead)| *ahead > 0.0)
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+            let Some((exit, _)) = held else { break };
+            self.regime = self.switch(&c, exit, &xi);
+            if matches!(exit, Exit::Halt) || self.regime.slide == 0 {
+                xi[V] = 0.0;
+            }
+            if self.regime.conduct == 0 {
+                xi[I] = 0.0;
+            }
+            self.switches += 1;
+        }
+        (self.z, self.v, self.current) = (xi[Z], xi[V], xi[I]);
+        before != (xi[Z], xi[V], xi[I])
     }
 
     /// `E_stored`: kinetic energy of the sprung mass and of the rotating
@@ -1408,6 +1543,68 @@ mod tests {
             assert_eq!(ext.check(), Ok(()));
         }
         assert!(Extensions::OFF.is_off() && !ALL.is_off() && !POWER.is_off());
+    }
+
+    /// Model Exchange's rates are the derivatives of the exact solution: over
+    /// a 10-ns piece with no switch in it, each state's and each energy's
+    /// change is its rate at the piece's midpoint (the midpoint rule), at 400
+    /// points of a run in every configuration.
+    #[test]
+    fn the_rates_are_the_derivatives_of_the_exact_solution() {
+        const H: f64 = 1e-8;
+        for ext in [
+            STICKY,
+            VISCOUS,
+            STOPS,
+            BRIDGE,
+            BATTERY,
+            COIL,
+            COIL_BATTERY,
+            ALL,
+            POWER,
+            POWER_ALL,
+        ] {
+            let mut at = run(ext, 1e-3, 0.05);
+            let mut checked = 0;
+            for _ in 0..400 {
+                at.step(3.7e-4);
+                let (mut mid, mut end) = (at.clone(), at.clone());
+                mid.step(0.5 * H);
+                end.step(H);
+                if end.switches != at.switches {
+                    continue;
+                }
+                checked += 1;
+                let r = mid.rates();
+                let (e0, e1) = (at.energies, end.energies);
+                let changes = [
+                    ("z", at.z, end.z, r.velocity),
+                    ("v", at.v, end.v, r.acceleration),
+                    ("current", at.current, end.current, r.current),
+                    ("E_in", e0.e_in, e1.e_in, r.input),
+                    ("E_load", e0.e_load, e1.e_load, r.load),
+                    ("E_int", e0.e_int, e1.e_int, r.internal),
+                    ("E_friction", e0.e_friction, e1.e_friction, r.friction),
+                    ("E_stop", e0.e_stop, e1.e_stop, r.stop),
+                    ("E_diode", e0.e_diode, e1.e_diode, r.diode),
+                    ("E_bat", e0.e_bat, e1.e_bat, r.bat),
+                ];
+                for (name, before, after, rate) in changes {
+                    let slope = (after - before) / H;
+                    // The midpoint rule's error, (lambda H)^2 / 24 of the
+                    // rate, is below 1e-10 for the fastest mode here (a
+                    // coil's R / L of 5e4 1/s); the rounding of the two
+                    // values, a few ulps over H, is the floor.
+                    let floor = 8.0 * f64::EPSILON * before.abs().max(after.abs()) / H;
+                    assert!(
+                        (slope - rate).abs() <= 1e-6 * rate.abs() + floor,
+                        "{ext:?}: {name} at t = {}: rate {rate}, slope {slope}",
+                        at.time
+                    );
+                }
+            }
+            assert!(checked > 300, "{ext:?}: {checked}");
+        }
     }
 
     #[test]
