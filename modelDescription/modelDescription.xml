@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{f5072159-c084-b713-ecba-faa04a6002f4}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{53351587-1b3a-a5ad-a8d2-bcd7bc413824}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="BallScrewEHSA" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -8,6 +8,9 @@
     </Unit>
     <Unit name="A">
       <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
     </Unit>
     <Unit name="H">
       <BaseUnit kg="1" m="2" s="-2" A="-2"/>
@@ -237,16 +240,16 @@
       <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="E_friction" valueReference="56" description="Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) and, with efficiency_model 1, in the transmission (F_t v less the power reaching the generator and the rotating inertia) since the start" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="E_stop" valueReference="57" description="Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="E_diode" valueReference="58" description="Energy lost in the diode bridge since the start, the integral of 2 V_d |I|" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="E_bat" valueReference="59" description="Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+      <Real unit="J" nominal="1"/>
     </ScalarVariable>
     <ScalarVariable name="E_stored" valueReference="60" description="Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, or with efficiency_model 1 J_m w_m^2 / 2 + (J_g + J_b) w_s^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
@@ -254,40 +257,101 @@
     <ScalarVariable name="mode" valueReference="61" description="Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up), with efficiency_model 1 plus 1000 (gearhead) and 10000 (screw) times the power's direction (1 toward the generator, 2 back-driven, 0 none: stuck)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <ScalarVariable name="I_coil" valueReference="62" description="Coil current as a continuous state (with L_coil &gt; 0 it is I; 0 without an inductance)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A" nominal="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="dI_coil" valueReference="63" description="Rate of the coil current, (V_emf - bridge threshold - R I) / L_coil while conducting (0 without an inductance)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="A/s" derivative="63"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_friction" valueReference="64" description="Power lost in friction and, with efficiency_model 1, in the transmission (0 without extensions)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="57"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_stop" valueReference="65" description="Power lost in the end stops (0 off them)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="58"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_diode" valueReference="66" description="Power lost in the diode bridge, 2 V_d |I|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="59"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_bat" valueReference="67" description="Power into the battery, V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W" derivative="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_1" valueReference="68" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_2" valueReference="69" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_3" valueReference="70" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_4" valueReference="71" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_5" valueReference="72" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_6" valueReference="73" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_7" valueReference="74" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="exit_guard_8" valueReference="75" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies="17 20 21 22"/>
+      <Unknown index="23" dependencies="17 20 21 22 63"/>
       <Unknown index="24" dependencies="18 21"/>
       <Unknown index="25" dependencies="19 22"/>
-      <Unknown index="26" dependencies="17 20 21 22"/>
+      <Unknown index="26" dependencies="17 20 21 22 63"/>
       <Unknown index="27" dependencies="22"/>
       <Unknown index="28" dependencies="22"/>
-      <Unknown index="29" dependencies="17 22"/>
-      <Unknown index="30" dependencies="17 22"/>
-      <Unknown index="31" dependencies="17 20 21 22"/>
-      <Unknown index="32" dependencies="17 20 21 22"/>
-      <Unknown index="33" dependencies="17 22"/>
-      <Unknown index="34" dependencies="17 22"/>
+      <Unknown index="29" dependencies="17 22 63"/>
+      <Unknown index="30" dependencies="17 22 63"/>
+      <Unknown index="31" dependencies="17 20 21 22 63"/>
+      <Unknown index="32" dependencies="17 20 21 22 63"/>
+      <Unknown index="33" dependencies="17 22 63"/>
+      <Unknown index="34" dependencies="17 22 63"/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies="35"/>
       <Unknown index="38" dependencies="17"/>
-      <Unknown index="56" dependencies="19 21 22 35 36"/>
+      <Unknown index="56" dependencies="19 21 22 35 36 57 58 59 60 63"/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies="19 21 22"/>
-      <Unknown index="62" dependencies="17 20 21 22"/>
+      <Unknown index="61" dependencies="19 21 22 63"/>
+      <Unknown index="62" dependencies="17 20 21 22 63"/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies="17 22 63"/>
+      <Unknown index="65" dependencies="17 20 21 22 63"/>
+      <Unknown index="66" dependencies="21 22"/>
+      <Unknown index="67" dependencies="17 22 63"/>
+      <Unknown index="68" dependencies="22 63"/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="22" dependencies="22"/>
-      <Unknown index="23" dependencies="17 20 21 22"/>
-      <Unknown index="33" dependencies="17 22"/>
-      <Unknown index="34" dependencies="17 22"/>
+      <Unknown index="23" dependencies="17 20 21 22 63"/>
+      <Unknown index="33" dependencies="17 22 63"/>
+      <Unknown index="34" dependencies="17 22 63"/>
+      <Unknown index="64" dependencies="17 22 63"/>
+      <Unknown index="65" dependencies="17 20 21 22 63"/>
+      <Unknown index="66" dependencies="21 22"/>
+      <Unknown index="67" dependencies="17 22 63"/>
+      <Unknown index="68" dependencies="22 63"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="21"/>
@@ -318,6 +382,20 @@
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

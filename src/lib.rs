@@ -14,7 +14,7 @@ use fmu_framework::{
     Configuration, DefaultExperiment, DirectionalDerivative, Field, InputDerivatives, Model, ModelExchange, ModelInfo,
     OutputDerivatives, Row, Step, Variable,
 };
-use physics::extended::{ExtendedHarvester, Extensions};
+use physics::extended::{EXIT_SLOTS, ExtendedHarvester, Extensions, Rates};
 use physics::{
     Dual, Harvester, Input, Inputs, MAX_INPUT_DERIVATIVE_ORDER, Param, Params, Point, Quantity, Scalar, evaluate,
 };
@@ -39,6 +39,13 @@ pub enum Slot {
     Energy(Energy),
     /// The regime the strut is in.
     Mode,
+    /// The power of a loss of the extensions, its energy's derivative.
+    Power(Energy),
+    /// The coil current as a state (Model Exchange), and its rate.
+    CoilCurrent,
+    CoilRate,
+    /// The guard of the regime's exit in this slot: an event indicator.
+    Guard(usize),
 }
 
 /// The energies of the balance `E_in = E_load + E_int + E_friction + E_stop +
@@ -89,17 +96,39 @@ macro_rules! integer_extension {
     };
 }
 
-/// An input field of the harvester.
+/// An input field of the harvester, passed on to the extended state (whose
+/// Model Exchange outputs follow the inputs as they are set).
 macro_rules! input {
     ($field:ident) => {
-        fmu_framework::field!(harvester.inputs.$field)
+        Field {
+            get: |e| e.harvester.inputs.$field,
+            set: |e, x| {
+                e.harvester.inputs.$field = x;
+                e.pass_inputs();
+            },
+        }
+    };
+}
+
+/// An exit guard's row: the event indicator in `slot`.
+macro_rules! guard {
+    ($slot:literal, $name:literal) => {
+        Variable::output(
+            $name,
+            Continuous,
+            "1",
+            |e: &BallScrewEhsa| e.guards()[$slot],
+            Slot::Guard($slot),
+            &[],
+            "Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions",
+        )
     };
 }
 
 /// The variable table: names, value references (the row index), units,
 /// start values, checks and dependencies. Start values are Table 1 of the
 /// paper with the hard spring and its headline case.
-pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
+pub static VARIABLES: [Row<BallScrewEhsa>; 76] = {
     let p = Params::PAPER;
     let u = Inputs::PAPER;
     let x = Extensions::OFF;
@@ -289,7 +318,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             &[],
             "Stroke: body displacement relative to the base",
         )
-        .state(|e, x| e.harvester.z = x, 0.01),
+        .state(|e, x| e.set_state(Q(Quantity::Z), x), 0.01),
         Variable::output(
             "v",
             Continuous,
@@ -299,7 +328,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             &["v"],
             "Stroke velocity",
         )
-        .state(|e, x| e.harvester.v = x, 0.1)
+        .state(|e, x| e.set_state(Q(Quantity::V), x), 0.1)
         .derivative_of("z"),
         Variable::output(
             "a",
@@ -307,7 +336,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "m/s2",
             |e: &BallScrewEhsa| e.quantity(Quantity::A),
             Q(Quantity::A),
-            &["z", "v", "R_load", "a_base"],
+            &["z", "v", "I_coil", "R_load", "a_base"],
             "Stroke acceleration",
         )
         .derivative_of("v"),
@@ -335,7 +364,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "m/s2",
             |e| e.quantity(Quantity::ABody),
             Q(Quantity::ABody),
-            &["z", "v", "R_load", "a_base"],
+            &["z", "v", "I_coil", "R_load", "a_base"],
             "Absolute body acceleration",
         ),
         Variable::output(
@@ -362,7 +391,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "A",
             |e| e.quantity(Quantity::Current),
             Q(Quantity::Current),
-            &["v", "R_load"],
+            &["v", "I_coil", "R_load"],
             "Current, V_emf / (R_int + R_load) (Eq. 1)",
         ),
         Variable::output(
@@ -371,7 +400,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "V",
             |e| e.quantity(Quantity::VLoad),
             Q(Quantity::VLoad),
-            &["v", "R_load"],
+            &["v", "I_coil", "R_load"],
             "Voltage across the load, I R_load",
         ),
         Variable::output(
@@ -380,7 +409,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "N",
             |e| e.quantity(Quantity::FB),
             Q(Quantity::FB),
-            &["z", "v", "R_load", "a_base"],
+            &["z", "v", "I_coil", "R_load", "a_base"],
             "Ball-screw force, c_eq v + (m_eq - m) a (Eq. 5)",
         ),
         Variable::output(
@@ -389,7 +418,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "N",
             |e| e.quantity(Quantity::FBase),
             Q(Quantity::FBase),
-            &["z", "v", "R_load", "a_base"],
+            &["z", "v", "I_coil", "R_load", "a_base"],
             "Force of the strut (spring and ball screw) on the base, k z + F_b, positive in tension (pulls the base towards the body); equals -m a_body",
         ),
         Variable::output(
@@ -398,7 +427,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "W",
             |e: &BallScrewEhsa| e.quantity(Quantity::PLoad),
             Q(Quantity::PLoad),
-            &["v", "R_load"],
+            &["v", "I_coil", "R_load"],
             "Power into the load, I^2 R_load (Eq. 9 corrected)",
         )
         .derivative_of("E_load"),
@@ -408,7 +437,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "W",
             |e: &BallScrewEhsa| e.quantity(Quantity::PInt),
             Q(Quantity::PInt),
-            &["v", "R_load"],
+            &["v", "I_coil", "R_load"],
             "Power lost in the internal resistance, I^2 R_int",
         )
         .derivative_of("E_int"),
@@ -421,7 +450,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             &[],
             "Energy delivered to the load since the start, integrated exactly",
         )
-        .state(|e, x| e.harvester.e_load = x, 1.0),
+        .state(|e, x| e.set_state(Q(Quantity::ELoad), x), 1.0),
         Variable::output(
             "E_int",
             Continuous,
@@ -431,7 +460,7 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             &[],
             "Energy lost in the internal resistance since the start",
         )
-        .state(|e, x| e.harvester.e_int = x, 1.0),
+        .state(|e, x| e.set_state(Q(Quantity::EInt), x), 1.0),
         Variable::output(
             "P_avg",
             Continuous,
@@ -603,61 +632,133 @@ pub static VARIABLES: [Row<BallScrewEhsa>; 62] = {
             "J",
             |e| e.energy(Energy::In),
             Slot::Energy(Energy::In),
-            &["z", "v", "v_base", "E_load", "E_int"],
+            &["z", "v", "v_base", "E_load", "E_int", "I_coil", "E_friction", "E_stop", "E_diode", "E_bat"],
             "Work done by the base on the strut since initialization ended, the integral of -F_base y' (0 before)",
         ),
         Variable::output(
             "E_friction",
             Continuous,
             "J",
-            |e| e.energy(Energy::Friction),
+            |e: &BallScrewEhsa| e.energy(Energy::Friction),
             Slot::Energy(Energy::Friction),
             &[],
             "Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) and, with efficiency_model 1, in the transmission (F_t v less the power reaching the generator and the rotating inertia) since the start",
-        ),
+        )
+        .state(|e, x| e.set_state(Slot::Energy(Energy::Friction), x), 1.0),
         Variable::output(
             "E_stop",
             Continuous,
             "J",
-            |e| e.energy(Energy::Stop),
+            |e: &BallScrewEhsa| e.energy(Energy::Stop),
             Slot::Energy(Energy::Stop),
             &[],
             "Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)",
-        ),
+        )
+        .state(|e, x| e.set_state(Slot::Energy(Energy::Stop), x), 1.0),
         Variable::output(
             "E_diode",
             Continuous,
             "J",
-            |e| e.energy(Energy::Diode),
+            |e: &BallScrewEhsa| e.energy(Energy::Diode),
             Slot::Energy(Energy::Diode),
             &[],
             "Energy lost in the diode bridge since the start, the integral of 2 V_d |I|",
-        ),
+        )
+        .state(|e, x| e.set_state(Slot::Energy(Energy::Diode), x), 1.0),
         Variable::output(
             "E_bat",
             Continuous,
             "J",
-            |e| e.energy(Energy::Bat),
+            |e: &BallScrewEhsa| e.energy(Energy::Bat),
             Slot::Energy(Energy::Bat),
             &[],
             "Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2",
-        ),
+        )
+        .state(|e, x| e.set_state(Slot::Energy(Energy::Bat), x), 1.0),
         Variable::output(
             "E_stored",
             Continuous,
             "J",
             |e| e.energy(Energy::Stored),
             Slot::Energy(Energy::Stored),
-            &["z", "v", "v_base"],
+            &["z", "v", "v_base", "I_coil"],
             "Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, or with efficiency_model 1 J_m w_m^2 / 2 + (J_g + J_b) w_s^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2",
         ),
         Variable::integer_output(
             "mode",
             |e| e.mode(),
             Slot::Mode,
-            &["z", "v", "R_load", "a_base"],
+            &["z", "v", "I_coil", "R_load", "a_base"],
             "Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up), with efficiency_model 1 plus 1000 (gearhead) and 10000 (screw) times the power's direction (1 toward the generator, 2 back-driven, 0 none: stuck)",
         ),
+        Variable::output(
+            "I_coil",
+            Continuous,
+            "A",
+            |e: &BallScrewEhsa| e.coil_current(),
+            Slot::CoilCurrent,
+            &[],
+            "Coil current as a continuous state (with L_coil > 0 it is I; 0 without an inductance)",
+        )
+        .state(|e, x| e.set_state(Slot::CoilCurrent, x), 1.0),
+        Variable::output(
+            "dI_coil",
+            Continuous,
+            "A/s",
+            |e: &BallScrewEhsa| e.rate(Slot::CoilRate),
+            Slot::CoilRate,
+            &["v", "I_coil", "R_load"],
+            "Rate of the coil current, (V_emf - bridge threshold - R I) / L_coil while conducting (0 without an inductance)",
+        )
+        .derivative_of("I_coil"),
+        Variable::output(
+            "P_friction",
+            Continuous,
+            "W",
+            |e: &BallScrewEhsa| e.rate(Slot::Power(Energy::Friction)),
+            Slot::Power(Energy::Friction),
+            &["z", "v", "I_coil", "R_load", "a_base"],
+            "Power lost in friction and, with efficiency_model 1, in the transmission (0 without extensions)",
+        )
+        .derivative_of("E_friction"),
+        Variable::output(
+            "P_stop",
+            Continuous,
+            "W",
+            |e: &BallScrewEhsa| e.rate(Slot::Power(Energy::Stop)),
+            Slot::Power(Energy::Stop),
+            &["z", "v"],
+            "Power lost in the end stops (0 off them)",
+        )
+        .derivative_of("E_stop"),
+        Variable::output(
+            "P_diode",
+            Continuous,
+            "W",
+            |e: &BallScrewEhsa| e.rate(Slot::Power(Energy::Diode)),
+            Slot::Power(Energy::Diode),
+            &["v", "I_coil", "R_load"],
+            "Power lost in the diode bridge, 2 V_d |I|",
+        )
+        .derivative_of("E_diode"),
+        Variable::output(
+            "P_bat",
+            Continuous,
+            "W",
+            |e: &BallScrewEhsa| e.rate(Slot::Power(Energy::Bat)),
+            Slot::Power(Energy::Bat),
+            &["v", "I_coil"],
+            "Power into the battery, V_bat |I| + R_bat I^2",
+        )
+        .derivative_of("E_bat"),
+        guard!(0, "exit_guard_1"),
+        guard!(1, "exit_guard_2"),
+        guard!(2, "exit_guard_3"),
+        guard!(3, "exit_guard_4"),
+        guard!(4, "exit_guard_5"),
+        guard!(5, "exit_guard_6"),
+        guard!(6, "exit_guard_7"),
+        guard!(7, "exit_guard_8"),
     ]
 };
 
@@ -673,9 +774,26 @@ pub struct BallScrewEhsa {
     /// integrated by the extended stepper (the harvester then keeps the
     /// inputs and the time, and mirrors z, v, E_load and E_int).
     extended: Option<Box<ExtendedHarvester>>,
-    /// The extended regime is classified afresh at the first step, once
-    /// the importer has set the inputs.
+    /// The extended regime is classified afresh at the first step (or
+    /// Model Exchange's first event), once the importer has set the inputs.
     fresh: bool,
+    /// A Model Exchange instance: its importer integrates the states.
+    model_exchange: bool,
+    /// Model Exchange's states that the extended state holds with the
+    /// extensions on, held here while they are off (the importer's solver
+    /// keeps them at 0).
+    held: Held,
+}
+
+/// The coil current and the extensions' losses as Model Exchange states,
+/// with the extensions off.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct Held {
+    current: f64,
+    friction: f64,
+    stop: f64,
+    diode: f64,
+    bat: f64,
 }
 
 impl Clone for BallScrewEhsa {
@@ -694,9 +812,12 @@ impl Clone for BallScrewEhsa {
             stored_at_start,
             extended,
             fresh,
+            model_exchange,
+            held,
         } = source;
         self.harvester.clone_from(harvester);
         (self.ext, self.stored_at_start, self.fresh) = (*ext, *stored_at_start, *fresh);
+        (self.model_exchange, self.held) = (*model_exchange, *held);
         self.extended.clone_from(extended);
     }
 }
@@ -805,6 +926,9 @@ impl BallScrewEhsa {
         let extended = self.with_extended(|x| {
             let e = &x.energies;
             match which {
+                // Model Exchange integrates the losses; the work in is
+                // their balance (in Co-Simulation, integrated of its own).
+                Energy::In if self.model_exchange => x.balance(self.stored_at_start.unwrap_or(0.0)),
                 Energy::In => e.e_in,
                 Energy::Friction => e.e_friction,
                 Energy::Stop => e.e_stop,
@@ -817,12 +941,112 @@ impl BallScrewEhsa {
             return value;
         }
         let p = self.harvester.params();
+        let held = &self.held;
         match which {
-            Energy::In => input_energy(p, &self.harvester.quantities(), self.stored_at_start),
+            // Model Exchange's loss states, held at 0 by the importer: in
+            // the balance all the same.
+            Energy::In => {
+                input_energy(p, &self.harvester.quantities(), self.stored_at_start)
+                    + (held.friction + held.stop + held.diode + held.bat)
+            }
             Energy::Stored => stored_energy(p, &self.harvester.quantities()),
             // Nothing of the paper's model loses energy there.
-            Energy::Friction | Energy::Stop | Energy::Diode | Energy::Bat => 0.0,
+            Energy::Friction => held.friction,
+            Energy::Stop => held.stop,
+            Energy::Diode => held.diode,
+            Energy::Bat => held.bat,
         }
+    }
+
+    /// Writes a Model Exchange state: to the harvester and, with the
+    /// extensions on, to the extended state (or to the held ones).
+    fn set_state(&mut self, which: Slot, value: f64) {
+        let h = &mut self.harvester;
+        let x = self.extended.as_deref_mut();
+        match which {
+            Q(Quantity::Z) => {
+                h.z = value;
+                x.into_iter().for_each(|x| x.z = value);
+            }
+            Q(Quantity::V) => {
+                h.v = value;
+                x.into_iter().for_each(|x| x.v = value);
+            }
+            Q(Quantity::ELoad) => {
+                h.e_load = value;
+                x.into_iter().for_each(|x| x.energies.e_load = value);
+            }
+            Q(Quantity::EInt) => {
+                h.e_int = value;
+                x.into_iter().for_each(|x| x.energies.e_int = value);
+            }
+            other => {
+                let held = &mut self.held;
+                let (held, extended) = match (other, x) {
+                    (Slot::CoilCurrent, x) => (&mut held.current, x.map(|x| &mut x.current)),
+                    (Slot::Energy(Energy::Friction), x) => (&mut held.friction, x.map(|x| &mut x.energies.e_friction)),
+                    (Slot::Energy(Energy::Stop), x) => (&mut held.stop, x.map(|x| &mut x.energies.e_stop)),
+                    (Slot::Energy(Energy::Diode), x) => (&mut held.diode, x.map(|x| &mut x.energies.e_diode)),
+                    (Slot::Energy(Energy::Bat), x) => (&mut held.bat, x.map(|x| &mut x.energies.e_bat)),
+                    _ => return,
+                };
+                *extended.unwrap_or(held) = value;
+            }
+        }
+    }
+
+    fn coil_current(&self) -> f64 {
+        self.with_extended(|x| x.current).unwrap_or(self.held.current)
+    }
+
+    /// A rate of the extended state (Model Exchange's derivatives): 0 with
+    /// the extensions off, where nothing of these moves.
+    fn rate(&self, which: Slot) -> f64 {
+        Self::rate_of(self.rates(), which)
+    }
+
+    fn rates(&self) -> Option<Rates> {
+        self.with_extended(ExtendedHarvester::rates)
+    }
+
+    fn rate_of(rates: Option<Rates>, which: Slot) -> f64 {
+        rates.map_or(0.0, |r| match which {
+            Slot::CoilRate => r.current,
+            Slot::Power(Energy::Friction) => r.friction,
+            Slot::Power(Energy::Stop) => r.stop,
+            Slot::Power(Energy::Diode) => r.diode,
+            Slot::Power(Energy::Bat) => r.bat,
+            _ => 0.0,
+        })
+    }
+
+    /// The event indicators: the exit guards of the current regime.
+    fn guards(&self) -> [f64; EXIT_SLOTS] {
+        self.with_extended(ExtendedHarvester::exit_guards)
+            .unwrap_or([-1.0; EXIT_SLOTS])
+    }
+
+    /// The inputs as set, into the extended state too.
+    fn pass_inputs(&mut self) {
+        let u = &self.harvester.inputs;
+        if let Some(x) = self.extended.as_deref_mut() {
+            (x.r_load, x.v_base, x.a_base[0]) = (u.r_load, u.v_base, u.a_base);
+        }
+    }
+
+    /// Model Exchange's event: the regime follows the state the importer
+    /// reached (`fmi2NewDiscreteStates`).
+    fn update_regime(&mut self) -> bool {
+        let fresh = std::mem::take(&mut self.fresh);
+        let Some(x) = self.extended.as_deref_mut() else {
+            return false;
+        };
+        if fresh {
+            x.reclassify();
+        }
+        let changed = x.event();
+        (self.harvester.z, self.harvester.v) = (x.z, x.v);
+        changed
     }
 
     /// The `mode` output: 0 for the paper's model, which has one regime.
@@ -932,7 +1156,17 @@ impl BallScrewEhsa {
         for (vr, value) in unknowns.iter().zip(out) {
             *value = match table[*vr as usize].tag {
                 Q(id) => q[id as usize].du,
-                Slot::Energy(Energy::In) => input_energy(&params, &q, self.stored_at_start).du,
+                // The held loss states enter the balance with weight 1.
+                Slot::Energy(Energy::In) => {
+                    input_energy(&params, &q, self.stored_at_start).du
+                        + [Energy::Friction, Energy::Stop, Energy::Diode, Energy::Bat]
+                            .map(|loss| seed_of(Slot::Energy(loss)))
+                            .iter()
+                            .sum::<f64>()
+                }
+                // The held states, each its own.
+                slot @ (Slot::Energy(Energy::Friction | Energy::Stop | Energy::Diode | Energy::Bat)
+                | Slot::CoilCurrent) => seed_of(slot),
                 Slot::Energy(Energy::Stored) => stored_energy(&params, &q).du,
                 _ => 0.0,
             };
@@ -970,17 +1204,23 @@ impl Model for BallScrewEhsa {
             stored_at_start: None,
             extended: None,
             fresh: false,
+            model_exchange: false,
+            held: Held::default(),
         }
     }
 
     fn get_reals(&self, vrs: &[u32], out: &mut [f64]) {
         // The output map once for all the quantities asked for.
         let table = Self::variables();
-        let mut quantities = None;
+        let (mut quantities, mut guards, mut rates) = (None, None, None);
         for (&vr, value) in vrs.iter().zip(out) {
             let var = &table[vr as usize];
             *value = match var.tag {
                 Q(id) => quantities.get_or_insert_with(|| self.quantities())[id as usize],
+                Slot::Guard(slot) => guards.get_or_insert_with(|| self.guards())[slot],
+                which @ (Slot::Power(_) | Slot::CoilRate) => {
+                    Self::rate_of(*rates.get_or_insert_with(|| self.rates()), which)
+                }
                 _ => var.value(self),
             };
         }
@@ -1018,14 +1258,11 @@ impl Model for BallScrewEhsa {
         Step::Ok
     }
 
-    fn check_model_exchange(&self) -> Result<(), String> {
-        match self.extended {
-            // The regimes' switches would be event indicators, which the
-            // framework does not have yet: refused rather than integrated
-            // across them wrongly.
-            Some(_) => Err("Model Exchange with the extensions on (F_c, F_s, c_v, stroke_max, L_coil, load_type, efficiency_model) is not supported yet: their regime switches need event indicators; use Co-Simulation, which integrates them exactly".into()),
-            None => Ok(()),
-        }
+    fn enter_model_exchange(&mut self) -> Result<(), String> {
+        // With the extensions on, the importer integrates the regime's
+        // rates and locates its exits by the event indicators.
+        self.model_exchange = true;
+        Ok(())
     }
 
     fn derivatives_refused(&self) -> Option<&'static str> {
@@ -1118,8 +1355,24 @@ impl Model for BallScrewEhsa {
     ];
     // The excitation is a function of time; nothing in the model is not smooth.
     const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange {
-        set_time: |e, t| e.harvester.time = t,
+        set_time: |e, t| {
+            e.harvester.time = t;
+            if let Some(x) = e.extended.as_deref_mut() {
+                x.time = t;
+            }
+        },
         next_time_event: |_| None,
+        event_indicators: &[
+            "exit_guard_1",
+            "exit_guard_2",
+            "exit_guard_3",
+            "exit_guard_4",
+            "exit_guard_5",
+            "exit_guard_6",
+            "exit_guard_7",
+            "exit_guard_8",
+        ],
+        update_discrete_states: Self::update_regime,
     });
 }
 
@@ -1175,8 +1428,11 @@ exponential and the switches between regimes are located on the exact solution (
 1e-13 s). <code>E_in = &int; -F_base y' dt</code> is balanced by <code>E_load + E_int +
 E_friction + E_stop + E_diode + E_bat + E_stored - E_stored(0)</code> (with
 <code>k_t = k_e</code>); <code>mode</code> says which regime holds (0 without extensions).
-With extensions on: Co-Simulation only (Model Exchange is refused when initialization ends),
-and no output or directional derivatives.</p>
+With extensions on, Model Exchange integrates the regime's rates, with the coil current
+<code>I_coil</code> and the losses as states, and its event indicators
+<code>exit_guard_1</code> to <code>exit_guard_8</code> are the guards of the regime's exits: at
+an event the regime switches (a stuck rod's velocity is set to 0). No output or directional
+derivatives with extensions on.</p>
 <h3>Using it</h3>
 <p>With the start values this is the paper's headline case (hard spring, 24 kg, 10 mm at 6.81 Hz,
 490 &Omega;). Set <code>A = 0</code> and drive <code>y_base</code>, <code>v_base</code>,

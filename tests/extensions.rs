@@ -300,22 +300,67 @@ fn without_extensions_the_outputs_are_the_linear_models() {
     assert_eq!(get_integer(&off, "mode"), 0);
 }
 
+/// Model Exchange with friction: the rod, stuck at rest, breaks away where
+/// the inertial force of the base's sine (m A w^2 = 440 N at its peak)
+/// passes F_s = 400 N, which an event indicator shows by its sign; sliding
+/// against a force below F_s, a velocity the importer's solver has carried
+/// past 0 turns the halt's indicator positive, and the event sets it to 0
+/// (the rod sticks), saying that the continuous states changed.
 #[test]
-fn model_exchange_with_extensions_is_refused_clearly() {
+fn model_exchange_switches_regimes_at_its_event_indicators() {
+    use fmu_conformance::model_exchange::{event_indicators, event_update, set_states, set_time, states};
     let fmu = Fmu::instantiate_as("me", 0);
     assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
-    assert_eq!(fmu.set("F_c", 10.0), OK);
-    assert_eq!(fmu.set("F_s", 10.0), OK);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, ERROR);
-    let message = fmu.log.last();
-    assert!(
-        message.contains("Model Exchange") && message.contains("not supported") && message.contains("Co-Simulation"),
-        "{message}"
+    assert_eq!(fmu.set("F_c", 300.0), OK);
+    assert_eq!(fmu.set("F_s", 400.0), OK);
+    assert_eq!(
+        unsafe { fmi2ExitInitializationMode(fmu.c) },
+        OK,
+        "{:?}",
+        fmu.log.messages()
     );
-    // Without extensions, Model Exchange initializes as before.
-    let fmu = Fmu::instantiate_as("me", 0);
-    assert_eq!(unsafe { fmi2EnterInitializationMode(fmu.c) }, OK);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+    let (_, changed) = event_update(&fmu);
+    assert!(!changed);
+    assert_eq!(get_integer(&fmu, "mode") % 10, 2, "stuck at rest");
+    assert_eq!(unsafe { fmi2EnterContinuousTimeMode(fmu.c) }, OK);
+    // Stuck: the two break-away guards, the rest of the slots -1.
+    let z = event_indicators(&fmu);
+    assert!(z[0] < 0.0 && z[1] < 0.0 && z[2..].iter().all(|&g| g == -1.0), "{z:?}");
+    // A quarter period in, the base's inertial force peaks above F_s.
+    let w = 2.0 * std::f64::consts::PI * fmu.get("f");
+    set_time(&fmu, 0.5 * std::f64::consts::PI / w);
+    let z = event_indicators(&fmu);
+    assert!(z[0] > 0.0 || z[1] > 0.0, "{z:?}");
+    assert_eq!(unsafe { fmi2EnterEventMode(fmu.c) }, OK);
+    let (_, changed) = event_update(&fmu);
+    assert!(!changed, "breaking away moves no state");
+    let rod = get_integer(&fmu, "mode") % 10;
+    assert!(rod == 1 || rod == 3, "sliding, not {rod}");
+    assert_eq!(unsafe { fmi2EnterContinuousTimeMode(fmu.c) }, OK);
+    // Sliding: the halt's guard, negative until the velocity turns.
+    let sliding = if rod == 3 { 1.0 } else { -1.0 };
+    let mut x = states(&fmu);
+    let v = vr("v") as usize;
+    let v_index = fmu_framework::continuous_states::<ballscrew_ehsa::BallScrewEhsa>()
+        .iter()
+        .position(|&(s, _)| s as usize == v)
+        .unwrap();
+    // Where the base's force (220 N, half its peak) is against the
+    // sliding, and below F_s: the rod decelerates, and at rest it holds.
+    let phase = if sliding > 0.0 { 7.0 } else { 1.0 } * std::f64::consts::PI / 6.0;
+    set_time(&fmu, (2.0 * std::f64::consts::PI + phase) / w);
+    x[v_index] = 0.01 * sliding;
+    set_states(&fmu, &x);
+    assert!(event_indicators(&fmu)[0] < 0.0);
+    x[v_index] = -1e-12 * sliding;
+    set_states(&fmu, &x);
+    assert!(event_indicators(&fmu)[0] > 0.0);
+    assert_eq!(unsafe { fmi2EnterEventMode(fmu.c) }, OK);
+    let (_, changed) = event_update(&fmu);
+    assert!(changed, "the velocity was set to 0");
+    assert_eq!(fmu.get("v"), 0.0);
+    assert_eq!(states(&fmu)[v_index], 0.0);
+    assert_eq!(get_integer(&fmu, "mode") % 10, 2, "stuck");
 }
 
 #[test]

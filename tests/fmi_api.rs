@@ -455,8 +455,14 @@ fn model_structure_dependencies_match_the_jacobian() {
         .filter(|&i| table[i as usize].causality == ballscrew_ehsa::fmi::Causality::Input)
         .collect();
     for (i, var) in table.iter().enumerate() {
-        // Partial derivatives are of Reals (mode is an Integer).
-        if var.causality != ballscrew_ehsa::fmi::Causality::Output || var.ty() != ballscrew_ehsa::fmi::Type::Real {
+        // Partial derivatives are of Reals (mode is an Integer). The
+        // extensions' rates are 0 without them: their dependencies are those
+        // of the extended regimes (tests/extensions.rs, Model Exchange).
+        let extension_rate = matches!(var.tag, ballscrew_ehsa::Slot::Power(_) | ballscrew_ehsa::Slot::CoilRate);
+        if var.causality != ballscrew_ehsa::fmi::Causality::Output
+            || var.ty() != ballscrew_ehsa::fmi::Type::Real
+            || extension_rate
+        {
             continue;
         }
         for &input in &inputs {

@@ -170,10 +170,12 @@ fn the_rules_of_the_parameters_and_inputs() {
 }
 
 #[test]
-fn thirty_fixed_parameters_and_twenty_eight_unknowns() {
+fn thirty_fixed_parameters_and_forty_two_unknowns() {
     // No tunable parameters: every parameter is fixed after
     // fmi2ExitInitializationMode (the paper's 16 and the extensions' 14);
-    // outputs and calculated parameters are never set; four inputs.
+    // outputs and calculated parameters are never set (28, and the
+    // extensions' Model Exchange rows: the coil current and its rate, four
+    // powers, eight exit guards); four inputs.
     let table = <Under as Target>::M::variables();
     let count =
         |f: &dyn Fn(Causality, Variability) -> bool| table.iter().filter(|v| f(v.causality, v.variability)).count();
@@ -181,7 +183,7 @@ fn thirty_fixed_parameters_and_twenty_eight_unknowns() {
     assert_eq!(count(&|c, _| c == Causality::Parameter), 30);
     assert_eq!(
         count(&|c, _| matches!(c, Causality::Output | Causality::CalculatedParameter)),
-        28
+        42
     );
     assert_eq!(count(&|c, _| c == Causality::Input), 4);
 }

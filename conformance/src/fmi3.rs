@@ -412,7 +412,9 @@ pub(crate) fn update_discrete_states<T: Target>(fmu: &Fmu3<T>) -> Option<f64> {
         )
     };
     assert_eq!(status, OK, "{:?}", fmu.log.messages());
-    assert!(!need && !stop && !nominals && !values);
+    // A state may jump at an event (`values`): the caller reads it again.
+    let _ = values;
+    assert!(!need && !stop && !nominals);
     defined.then_some(next)
 }
 
@@ -424,6 +426,11 @@ fn call<T: Target>(function: &str, fmu: &Fmu3<T>, state: Reached3) -> fmi3Status
     let c = fmu.c;
     let n = continuous_states::<T::M>().len();
     let mut array = vec![0.0; n.max(1)];
+    // Co-Simulation ignores the event indicators.
+    let indicators = match fmu.kind {
+        Kind::ModelExchange => fmu_framework::event_indicators::<T::M>().len(),
+        _ => 0,
+    };
     let no_vr: *const u32 = ptr::null();
     let (unknown, known) = roles.dependency.unwrap_or((roles.output, roles.input));
     macro_rules! empty_get {
@@ -556,13 +563,16 @@ fn call<T: Target>(function: &str, fmu: &Fmu3<T>, state: Reached3) -> fmi3Status
                 (api.fmi3SetContinuousStates)(c, x.as_ptr(), n)
             }
             "fmi3GetContinuousStateDerivatives" => (api.fmi3GetContinuousStateDerivatives)(c, array.as_mut_ptr(), n),
-            "fmi3GetEventIndicators" => (api.fmi3GetEventIndicators)(c, ptr::null_mut(), 0),
+            "fmi3GetEventIndicators" => {
+                let mut z = vec![0.0; indicators];
+                (api.fmi3GetEventIndicators)(c, z.as_mut_ptr(), indicators)
+            }
             "fmi3GetContinuousStates" => (api.fmi3GetContinuousStates)(c, array.as_mut_ptr(), n),
             "fmi3GetNominalsOfContinuousStates" => (api.fmi3GetNominalsOfContinuousStates)(c, array.as_mut_ptr(), n),
             "fmi3GetNumberOfEventIndicators" => {
                 let mut k = 9;
                 let s = (api.fmi3GetNumberOfEventIndicators)(c, &mut k);
-                assert!(s != OK || k == 0);
+                assert!(s != OK || k == indicators);
                 s
             }
             "fmi3GetNumberOfContinuousStates" => {

@@ -112,8 +112,10 @@ impl MeReached {
     }
 }
 
+/// One state per derivative row (the table's check): counted without
+/// pairing them by name, since integrators call this per stage.
 fn n_states<T: Target>() -> usize {
-    continuous_states::<T::M>().len()
+    T::M::variables().iter().filter(|v| v.derivative_of.is_some()).count()
 }
 
 fn has_model_exchange<T: Target>() -> bool {
@@ -140,6 +142,34 @@ const DRIVEN_TIME: f64 = 0.01;
 /// A fresh Model Exchange instance driven into `state` by the standard's
 /// calls, with values worth comparing: an input away from its start and,
 /// once in Continuous-Time Mode, a time and states an integrator would set.
+/// A Model Exchange instance with `inputs` set and `config`'s values,
+/// initialized, after its first event, in Continuous-Time Mode.
+pub fn me_ready_in<T: Target>(config: &fmu_framework::Configuration, inputs: &[(u32, f64)]) -> Fmu<T> {
+    let fmu = Fmu::<T>::instantiate_as("me", MODEL_EXCHANGE);
+    ready_in(&fmu, config, inputs);
+    new_discrete_states(&fmu);
+    assert_eq!(unsafe { (fmu.api().fmi2EnterContinuousTimeMode)(fmu.c) }, OK);
+    fmu
+}
+
+/// Sets `inputs` and `config`'s values and initializes `fmu`.
+fn ready_in<T: Target>(fmu: &Fmu<T>, config: &fmu_framework::Configuration, inputs: &[(u32, f64)]) {
+    for &(vr, x) in inputs {
+        assert_eq!(fmu.set_vr(vr, x), OK);
+    }
+    let api = fmu.api();
+    assert_eq!(unsafe { (api.fmi2SetupExperiment)(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+    fmu.configure(config);
+    assert_eq!(unsafe { (api.fmi2EnterInitializationMode)(fmu.c) }, OK);
+    assert_eq!(
+        unsafe { (api.fmi2ExitInitializationMode)(fmu.c) },
+        OK,
+        "{}: {:?}",
+        config.name,
+        fmu.log.messages()
+    );
+}
+
 pub fn me_driven_to<T: Target>(state: MeReached) -> Fmu<T> {
     let roles = Roles::of::<T>();
     let fmu = Fmu::<T>::instantiate_as("driven", MODEL_EXCHANGE);
@@ -224,6 +254,12 @@ fn empty_event_info() -> fmi2EventInfo {
 /// fmi2NewDiscreteStates until no new iteration is needed: the next time
 /// event, if any.
 pub fn new_discrete_states<T: Target>(fmu: &Fmu<T>) -> Option<f64> {
+    event_update(fmu).0
+}
+
+/// fmi2NewDiscreteStates: the next time event, if any, and whether the
+/// continuous states changed.
+pub fn event_update<T: Target>(fmu: &Fmu<T>) -> (Option<f64>, bool) {
     let mut info = empty_event_info();
     assert_eq!(
         unsafe { (fmu.api().fmi2NewDiscreteStates)(fmu.c, &mut info) },
@@ -234,9 +270,29 @@ pub fn new_discrete_states<T: Target>(fmu: &Fmu<T>) -> Option<f64> {
     assert_eq!(info.newDiscreteStatesNeeded, 0, "nothing iterates at these events");
     assert_eq!(info.terminateSimulation, 0);
     assert_eq!(info.nominalsOfContinuousStatesChanged, 0);
-    assert_eq!(info.valuesOfContinuousStatesChanged, 0);
+    assert!(matches!(info.valuesOfContinuousStatesChanged, 0 | 1));
     assert!(matches!(info.nextEventTimeDefined, 0 | 1));
-    (info.nextEventTimeDefined == 1).then_some(info.nextEventTime)
+    (
+        (info.nextEventTimeDefined == 1).then_some(info.nextEventTime),
+        info.valuesOfContinuousStatesChanged == 1,
+    )
+}
+
+fn n_indicators<T: Target>() -> usize {
+    T::M::MODEL_EXCHANGE.map_or(0, |me| me.event_indicators.len())
+}
+
+pub fn event_indicators<T: Target>(fmu: &Fmu<T>) -> Vec<f64> {
+    let mut z = vec![f64::NAN; n_indicators::<T>()];
+    let status = unsafe { (fmu.api().fmi2GetEventIndicators)(fmu.c, z.as_mut_ptr(), z.len()) };
+    assert_eq!(status, OK, "{:?}", fmu.log.messages());
+    z
+}
+
+/// Whether an indicator changed sign between `a` and `b` (FMI 2.0: the
+/// domains `z > 0` and `z <= 0`).
+fn crossed(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).any(|(x, y)| (*x > 0.0) != (*y > 0.0))
 }
 
 /// Calls `function` on `fmu` with arguments that meet the table's condition
@@ -264,7 +320,10 @@ fn call<T: Target>(function: &str, fmu: &Fmu<T>, state: MeReached) -> fmi2Status
                 let x = nominals::<T>();
                 (api.fmi2SetContinuousStates)(c, x.as_ptr(), n)
             }
-            "fmi2GetEventIndicators" => (api.fmi2GetEventIndicators)(c, ptr::null_mut(), 0),
+            "fmi2GetEventIndicators" => {
+                let mut z = vec![0.0; n_indicators::<T>()];
+                (api.fmi2GetEventIndicators)(c, z.as_mut_ptr(), z.len())
+            }
             "fmi2GetContinuousStates" => (api.fmi2GetContinuousStates)(c, array.as_mut_ptr(), n),
             "fmi2GetDerivatives" => (api.fmi2GetDerivatives)(c, array.as_mut_ptr(), n),
             "fmi2GetNominalsOfContinuousStates" => (api.fmi2GetNominalsOfContinuousStates)(c, array.as_mut_ptr(), n),
@@ -467,6 +526,7 @@ pub fn bad_arguments_are_refused_and_change_nothing<T: Target>() {
         return instantiation_as_each_interface::<T>();
     }
     let n = n_states::<T>();
+    let ni = n_indicators::<T>();
     let table = T::M::variables();
     let first_state = table[continuous_states::<T::M>()[0].0 as usize].name;
     let good = vec![0.0; n];
@@ -542,11 +602,11 @@ pub fn bad_arguments_are_refused_and_change_nothing<T: Target>() {
             }),
         ),
         (
-            "event indicators",
-            "ni = 2, but this FMU has 0 event indicators".into(),
-            Box::new(|f| {
-                let mut z = [0.0; 2];
-                unsafe { (f.api().fmi2GetEventIndicators)(f.c, z.as_mut_ptr(), 2) }
+            "wrong ni of event indicators",
+            format!("ni = {}, but this FMU has {ni} event indicators", ni + 2),
+            Box::new(move |f| {
+                let mut z = vec![0.0; ni + 2];
+                unsafe { (f.api().fmi2GetEventIndicators)(f.c, z.as_mut_ptr(), ni + 2) }
             }),
         ),
         (
@@ -602,8 +662,11 @@ pub fn bad_arguments_are_refused_and_change_nothing<T: Target>() {
 
 /// Classical Runge-Kutta (RK4) over the instance's derivatives, from `t0`
 /// to `t_end` with steps of at most `h`, stepping onto every time event and
-/// handling it as an importer does. Returns the states at `t_end`.
-pub fn rk4<T: Target>(fmu: &Fmu<T>, t0: f64, t_end: f64, h: f64, mut next_event: Option<f64>) -> Vec<f64> {
+/// handling it as an importer does; a step across which an event indicator
+/// changes sign is cut back, by bisection of its length to 1e-14 s, to
+/// where it first does (the state event), which is handled likewise.
+/// Returns the states at `t_end` and the number of state events.
+pub fn rk4<T: Target>(fmu: &Fmu<T>, t0: f64, t_end: f64, h: f64, mut next_event: Option<f64>) -> (Vec<f64>, usize) {
     let api = fmu.api();
     let mut t = t0;
     let mut x = states(fmu);
@@ -613,18 +676,47 @@ pub fn rk4<T: Target>(fmu: &Fmu<T>, t0: f64, t_end: f64, h: f64, mut next_event:
         derivatives(fmu)
     };
     let axpy = |x: &[f64], a: f64, k: &[f64]| -> Vec<f64> { x.iter().zip(k).map(|(x, k)| x + a * k).collect() };
+    let step = |t: f64, x: &[f64], dt: f64| -> Vec<f64> {
+        let k1 = f(t, x);
+        let k2 = f(t + 0.5 * dt, &axpy(x, 0.5 * dt, &k1));
+        let k3 = f(t + 0.5 * dt, &axpy(x, 0.5 * dt, &k2));
+        let k4 = f(t + dt, &axpy(x, dt, &k3));
+        (0..x.len())
+            .map(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+            .collect()
+    };
+    // The indicators where the step ends.
+    let indicators_after = |t: f64, x: &[f64]| {
+        set_time(fmu, t);
+        set_states(fmu, x);
+        event_indicators(fmu)
+    };
+    let mut before = event_indicators(fmu);
+    let mut state_events = 0;
     while t < t_end {
         let target = next_event.map_or(t_end, |e| e.min(t_end));
         let last = t + h >= target;
-        let dt = if last { target - t } else { h };
-        let k1 = f(t, &x);
-        let k2 = f(t + 0.5 * dt, &axpy(&x, 0.5 * dt, &k1));
-        let k3 = f(t + 0.5 * dt, &axpy(&x, 0.5 * dt, &k2));
-        let k4 = f(t + dt, &axpy(&x, dt, &k3));
-        for i in 0..x.len() {
-            x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        let mut dt = if last { target - t } else { h };
+        let mut end = step(t, &x, dt);
+        let mut after = indicators_after(t + dt, &end);
+        let state_event = crossed(&before, &after);
+        if state_event {
+            // The shortest step whose end has crossed, to 1e-14 s.
+            let (mut lo, mut hi) = (0.0, dt);
+            while hi - lo > 1e-14 {
+                let mid = 0.5 * (lo + hi);
+                let probe = step(t, &x, mid);
+                let z = indicators_after(t + mid, &probe);
+                if crossed(&before, &z) {
+                    (hi, end, after) = (mid, probe, z);
+                } else {
+                    lo = mid;
+                }
+            }
+            dt = hi;
         }
-        t = if last { target } else { t + dt };
+        x = end;
+        t = if last && !state_event { target } else { t + dt };
         set_time(fmu, t);
         set_states(fmu, &x);
         let (mut enter, mut terminate) = (-1, -1);
@@ -633,63 +725,76 @@ pub fn rk4<T: Target>(fmu: &Fmu<T>, t0: f64, t_end: f64, h: f64, mut next_event:
             OK
         );
         assert_eq!((enter, terminate), (0, 0), "no step events, no termination");
-        if next_event == Some(t) {
+        if next_event == Some(t) || state_event {
             assert_eq!(unsafe { (api.fmi2EnterEventMode)(fmu.c) }, OK);
-            let following = new_discrete_states(fmu);
+            let (following, changed) = event_update(fmu);
             assert!(
                 following.is_none_or(|e| e > t),
                 "the next event {following:?} is after {t}"
             );
-            next_event = following;
+            if next_event == Some(t) {
+                next_event = following;
+            }
+            if changed {
+                x = states(fmu);
+            }
+            state_events += usize::from(state_event);
             assert_eq!(unsafe { (api.fmi2EnterContinuousTimeMode)(fmu.c) }, OK);
+            after = event_indicators(fmu);
         }
+        before = after;
     }
-    x
+    (x, state_events)
 }
 
 /// The derivatives, integrated by RK4 through fmi2GetDerivatives, land on
-/// the exact Co-Simulation answer: both interfaces are the same model.
+/// the exact Co-Simulation answer, in every configuration: both interfaces
+/// are the same model, and where a configuration has state events (its
+/// event indicators change sign), handling them as an importer does gives
+/// Co-Simulation's regime switches.
 pub fn derivatives_integrate_to_the_co_simulation_answer<T: Target>() {
     if !has_model_exchange::<T>() {
         return instantiation_as_each_interface::<T>();
     }
     let roles = Roles::of::<T>();
-    let horizon = T::M::INFO.default_experiment.stop_time.min(0.5);
     let inputs: Vec<(u32, f64)> = roles.inputs.iter().map(|&vr| (vr, roles.other_value(vr))).collect();
-    // Co-Simulation, exact at any step.
-    let cs = Fmu::<T>::instantiate("cs");
-    for &(vr, x) in &inputs {
-        assert_eq!(cs.set_vr(vr, x), OK);
-    }
-    let api = cs.api();
-    assert_eq!(unsafe { (api.fmi2SetupExperiment)(cs.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-    assert_eq!(unsafe { (api.fmi2EnterInitializationMode)(cs.c) }, OK);
-    assert_eq!(unsafe { (api.fmi2ExitInitializationMode)(cs.c) }, OK);
-    assert_eq!(cs.step(0.0, horizon), OK, "{:?}", cs.log.messages());
-    let exact: Vec<f64> = continuous_states::<T::M>().iter().map(|&(s, _)| cs.get_vr(s)).collect();
-    // Model Exchange, the same inputs.
-    let me = Fmu::<T>::instantiate_as("me", MODEL_EXCHANGE);
-    for &(vr, x) in &inputs {
-        assert_eq!(me.set_vr(vr, x), OK);
-    }
-    assert_eq!(unsafe { (api.fmi2SetupExperiment)(me.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-    assert_eq!(unsafe { (api.fmi2EnterInitializationMode)(me.c) }, OK);
-    assert_eq!(unsafe { (api.fmi2ExitInitializationMode)(me.c) }, OK);
-    let first_event = new_discrete_states(&me);
-    assert_eq!(unsafe { (api.fmi2EnterContinuousTimeMode)(me.c) }, OK);
-    let x = rk4(&me, 0.0, horizon, 1e-4, first_event);
-    // Tolerance: RK4's global error at h = 1e-4 s is ~(w h)^4 relative, about
-    // 1e-8 for the fastest mode of these models (w ~ 70 rad/s, the wheel-hop
-    // of QuarterCarRoad); a wrong coefficient in a derivative is of order 1.
-    let table = T::M::variables();
-    for ((&(s, _), ours), exact) in continuous_states::<T::M>().iter().zip(&x).zip(&exact) {
-        let var = &table[s as usize];
-        let scale = exact.abs().max(var.state.expect("a state").nominal);
-        assert!(
-            (ours - exact).abs() <= 1e-7 * scale,
-            "{}: RK4 over fmi2GetDerivatives {ours}, fmi2DoStep {exact} at t = {horizon}",
-            var.name
-        );
+    for config in crate::configurations::every::<T>() {
+        let defaults = config.values.is_empty();
+        let horizon = T::M::INFO
+            .default_experiment
+            .stop_time
+            .min(if defaults { 0.5 } else { 0.2 });
+        // Co-Simulation, exact at any step (within its longest).
+        let cs = Fmu::<T>::instantiate("cs");
+        ready_in(&cs, config, &inputs);
+        cs.run((horizon / 1e-3).round() as usize, 1e-3);
+        let exact: Vec<f64> = continuous_states::<T::M>().iter().map(|&(s, _)| cs.get_vr(s)).collect();
+        // Model Exchange, the same inputs.
+        let me = Fmu::<T>::instantiate_as("me", MODEL_EXCHANGE);
+        ready_in(&me, config, &inputs);
+        let first_event = new_discrete_states(&me);
+        assert_eq!(unsafe { (me.api().fmi2EnterContinuousTimeMode)(me.c) }, OK);
+        // RK4's step: 1e-4 s for the defaults; 1e-5 s in the configurations,
+        // whose fastest mode may be an electrical one (a coil's R / L, up to
+        // 5e4 1/s here), which RK4 must resolve (|h lambda| < 2.8).
+        let h = if defaults { 1e-4 } else { 1e-5 };
+        let (x, _) = rk4(&me, 0.0, horizon, h, first_event);
+        // Tolerance: RK4's global error at these steps is ~(w h)^4 relative,
+        // about 1e-8 for the fastest mechanical mode of these models (w ~ 70
+        // rad/s, the wheel-hop of QuarterCarRoad; an end stop's w ~ 200 rad/s
+        // at 1e-5 s); the state events are located to 1e-14 s. A wrong
+        // coefficient in a derivative, or a switch missed, is of order 1.
+        let table = T::M::variables();
+        for ((&(s, _), ours), exact) in continuous_states::<T::M>().iter().zip(&x).zip(&exact) {
+            let var = &table[s as usize];
+            let scale = exact.abs().max(var.state.expect("a state").nominal);
+            assert!(
+                (ours - exact).abs() <= 1e-7 * scale,
+                "{}: {}: RK4 over fmi2GetDerivatives {ours}, fmi2DoStep {exact} at t = {horizon}",
+                config.name,
+                var.name
+            );
+        }
     }
 }
 
@@ -729,6 +834,7 @@ pub fn jacobian_matches_finite_differences<T: Target>() {
     let read = |fmu: &Fmu<T>| -> Vec<f64> { unknowns.iter().map(|&u| fmu.get_vr(u)).collect() };
     let x0 = states(&fmu);
     let mut changes = vec![false; unknowns.len()];
+    let mut nonzero = vec![false; unknowns.len()];
     for &k in &knowns {
         let known = &table[k as usize];
         let position = pairs.iter().position(|&(s, _)| s == k);
@@ -799,14 +905,17 @@ pub fn jacobian_matches_finite_differences<T: Target>() {
             } else {
                 changes[j] |= fd.abs() > floor;
             }
+            nonzero[j] |= plus[j] != 0.0 || minus[j] != 0.0 || base[j] != 0.0;
         }
     }
     // A listed dependency may vanish for some parameter values (a tyre
-    // damping of 0), but not all of an unknown's at once.
+    // damping of 0), but not all of an unknown's at once, unless the
+    // unknown is 0 throughout (opt-in physics switched off, whose
+    // dependencies are those it has when on).
     for (j, &u) in unknowns.iter().enumerate() {
         let unknown = &table[u as usize];
         assert!(
-            changes[j] || unknown.depends_on.is_empty(),
+            changes[j] || unknown.depends_on.is_empty() || !nonzero[j],
             "{} changes with none of the dependencies it lists",
             unknown.name
         );
@@ -874,6 +983,7 @@ pub fn four_threads_equal_four_serial_integrations<T: Target>() {
         let event = new_discrete_states(&fmu);
         assert_eq!(unsafe { (api.fmi2EnterContinuousTimeMode)(fmu.c) }, OK);
         rk4(&fmu, 0.0, 0.05, 1e-4 * (1.0 + i as f64), event)
+            .0
             .iter()
             .map(|x| x.to_bits())
             .collect()

@@ -193,56 +193,75 @@ fn fmu_state_in_place_allocates_nothing_in<T: Target>(config: &Configuration) {
 }
 
 /// The Model Exchange inner loop (what an integrator calls per stage and per
-/// step, and an event), after a warm-up: no allocation.
+/// step, the event indicators, and an event), after a warm-up, in every
+/// configuration: no allocation.
 pub fn model_exchange_calls_allocate_nothing<T: Target>() {
-    use crate::model_exchange::{MeReached, me_driven_to, states};
+    use crate::model_exchange::{me_ready_in, states};
     if !capabilities::<T::M>().model_exchange {
         return;
     }
-    let fmu = me_driven_to::<T>(MeReached::ContinuousTimeMode);
-    let api = fmu.api();
-    let mut x = states(&fmu);
-    let n = x.len();
-    let mut dx = vec![0.0; n];
-    let pairs = fmu_framework::continuous_states::<T::M>();
-    let (state, derivative) = pairs[0];
-    let dd = capabilities::<T::M>().provides_directional_derivative;
-    let mut info = fmu_framework::ffi::fmi2EventInfo {
-        newDiscreteStatesNeeded: 0,
-        terminateSimulation: 0,
-        nominalsOfContinuousStatesChanged: 0,
-        valuesOfContinuousStatesChanged: 0,
-        nextEventTimeDefined: 0,
-        nextEventTime: 0.0,
-    };
-    let mut stage = |i: usize| unsafe {
-        let t = 0.01 + i as f64 * 1e-5;
-        assert_eq!((api.fmi2SetTime)(fmu.c, t), OK);
-        assert_eq!((api.fmi2SetContinuousStates)(fmu.c, x.as_ptr(), n), OK);
-        assert_eq!((api.fmi2GetDerivatives)(fmu.c, dx.as_mut_ptr(), n), OK);
-        for (x, d) in x.iter_mut().zip(&dx) {
-            *x += 1e-5 * d;
-        }
-        let (mut enter, mut terminate) = (0, 0);
-        assert_eq!(
-            (api.fmi2CompletedIntegratorStep)(fmu.c, 1, &mut enter, &mut terminate),
-            OK
-        );
-        assert_eq!((api.fmi2GetContinuousStates)(fmu.c, x.as_mut_ptr(), n), OK);
-        if dd {
+    let roles = crate::Roles::of::<T>();
+    let inputs = [(roles.input, roles.other_value(roles.input))];
+    for config in crate::configurations::every::<T>() {
+        let fmu = me_ready_in::<T>(config, &inputs);
+        let api = fmu.api();
+        let mut x = states(&fmu);
+        let n = x.len();
+        let mut dx = vec![0.0; n];
+        let mut z = vec![0.0; fmu_framework::event_indicators::<T::M>().len()];
+        let pairs = fmu_framework::continuous_states::<T::M>();
+        let (state, derivative) = pairs[0];
+        // Where the model refuses derivatives (a configuration's physics),
+        // they are not part of the loop: asked of another instance, since a
+        // refusal leaves its instance in the Error state.
+        let dd = capabilities::<T::M>().provides_directional_derivative && {
+            let probe = me_ready_in::<T>(config, &inputs);
             let mut out = 0.0;
+            let status =
+                unsafe { (api.fmi2GetDirectionalDerivative)(probe.c, &derivative, 1, &state, 1, &1.0, &mut out) };
+            status == OK
+        };
+        let mut info = fmu_framework::ffi::fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: 0,
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: 0,
+            nextEventTime: 0.0,
+        };
+        let mut stage = |i: usize| unsafe {
+            let t = 0.01 + i as f64 * 1e-5;
+            assert_eq!((api.fmi2SetTime)(fmu.c, t), OK, "{}: {:?}", config.name, fmu.log.last());
+            assert_eq!((api.fmi2SetContinuousStates)(fmu.c, x.as_ptr(), n), OK);
+            assert_eq!((api.fmi2GetDerivatives)(fmu.c, dx.as_mut_ptr(), n), OK);
+            for (x, d) in x.iter_mut().zip(&dx) {
+                *x += 1e-5 * d;
+            }
+            let (mut enter, mut terminate) = (0, 0);
             assert_eq!(
-                (api.fmi2GetDirectionalDerivative)(fmu.c, &derivative, 1, &state, 1, &1.0, &mut out),
+                (api.fmi2CompletedIntegratorStep)(fmu.c, 1, &mut enter, &mut terminate),
                 OK
             );
-        }
-        if i.is_multiple_of(100) {
-            assert_eq!((api.fmi2EnterEventMode)(fmu.c), OK);
-            assert_eq!((api.fmi2NewDiscreteStates)(fmu.c, &mut info), OK);
-            assert_eq!((api.fmi2EnterContinuousTimeMode)(fmu.c), OK);
-        }
-    };
-    stage(0); // warm-up
-    let count = allocations(|| (1..10_000).for_each(&mut stage));
-    assert_eq!(count, 0, "allocations in 10,000 Model Exchange steps");
+            assert_eq!((api.fmi2GetEventIndicators)(fmu.c, z.as_mut_ptr(), z.len()), OK);
+            assert_eq!((api.fmi2GetContinuousStates)(fmu.c, x.as_mut_ptr(), n), OK);
+            if dd {
+                let mut out = 0.0;
+                assert_eq!(
+                    (api.fmi2GetDirectionalDerivative)(fmu.c, &derivative, 1, &state, 1, &1.0, &mut out),
+                    OK
+                );
+            }
+            // An event where an indicator is positive (a regime's exit),
+            // and every 100th stage regardless.
+            if i.is_multiple_of(100) || z.iter().any(|&g| g > 0.0) {
+                assert_eq!((api.fmi2EnterEventMode)(fmu.c), OK);
+                assert_eq!((api.fmi2NewDiscreteStates)(fmu.c, &mut info), OK);
+                assert_eq!((api.fmi2EnterContinuousTimeMode)(fmu.c), OK);
+                assert_eq!((api.fmi2GetContinuousStates)(fmu.c, x.as_mut_ptr(), n), OK);
+            }
+        };
+        stage(0); // warm-up
+        let count = allocations(|| (1..10_000).for_each(&mut stage));
+        assert_eq!(count, 0, "{}: allocations in 10,000 Model Exchange steps", config.name);
+    }
 }

@@ -4,7 +4,7 @@
 
 use super::variables::{Access, Causality, Type};
 use super::xml::Guid;
-use super::{Model, Row, Step, continuous_states};
+use super::{Model, Row, Step, continuous_states, event_indicators};
 use serde::{Deserialize, Serialize};
 
 /// `fmi2Status`.
@@ -367,6 +367,8 @@ pub struct Instance<M: Model> {
     /// in the order of [`continuous_states`] (empty for Co-Simulation).
     states: Vec<u32>,
     derivatives: Vec<u32>,
+    /// Value references of the event indicators (empty for Co-Simulation).
+    indicators: Vec<u32>,
     logger: Logger,
     categories: [bool; 3],
     state: State,
@@ -429,6 +431,10 @@ impl<M: Model> Instance<M> {
             Interface::ModelExchange => continuous_states::<M>().into_iter().unzip(),
             Interface::CoSimulation => (Vec::new(), Vec::new()),
         };
+        let indicators = match interface {
+            Interface::ModelExchange => event_indicators::<M>(),
+            Interface::CoSimulation => Vec::new(),
+        };
         Self {
             name: name.to_owned(),
             guid,
@@ -436,6 +442,7 @@ impl<M: Model> Instance<M> {
             fmi3: None,
             states,
             derivatives,
+            indicators,
             logger,
             categories: [true, true, logging_on],
             state: State::Instantiated,
@@ -612,7 +619,7 @@ impl<M: Model> Instance<M> {
         let before = self.model.clone();
         let checked = self.model.exit_initialization().and_then(|()| {
             if self.interface == Interface::ModelExchange {
-                self.model.check_model_exchange()?;
+                self.model.enter_model_exchange()?;
             }
             Ok(())
         });
@@ -1056,10 +1063,8 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    fn model_exchange(&self) -> Result<&super::ModelExchange<M>, Failure> {
-        M::MODEL_EXCHANGE
-            .as_ref()
-            .ok_or_else(|| "this FMU does not provide Model Exchange".into())
+    fn model_exchange(&self) -> Result<super::ModelExchange<M>, Failure> {
+        M::MODEL_EXCHANGE.ok_or_else(|| "this FMU does not provide Model Exchange".into())
     }
 
     /// An array the standard sizes by the number of states (`what`: its name).
@@ -1128,16 +1133,24 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// `fmi2GetEventIndicators`: this framework's models have none (their
-    /// non-smooth instants are time events).
-    pub fn get_event_indicators(&mut self, z: &[f64]) -> Result<(), Failure> {
-        if !z.is_empty() {
+    /// `fmi2GetEventIndicators`: the indicator rows, read together.
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), Failure> {
+        let n = self.indicators.len();
+        if z.len() != n {
             return Err(format!(
-                "ni = {}, but this FMU has 0 event indicators (numberOfEventIndicators = 0)",
+                "ni = {}, but this FMU has {n} event indicators (numberOfEventIndicators = {n})",
                 z.len()
             ));
         }
-        Ok(())
+        self.model.get_reals(&self.indicators, z);
+        match self.indicators.iter().zip(z.iter()).find(|(_, x)| !x.is_finite()) {
+            Some((&vr, &x)) => Err(not_finite(M::variables()[vr as usize].name, x)),
+            None => Ok(()),
+        }
+    }
+
+    pub fn number_of_event_indicators(&self) -> usize {
+        self.indicators.len()
     }
 
     pub fn enter_event_mode(&mut self) -> Result<(), Failure> {
@@ -1145,10 +1158,12 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// `fmi2NewDiscreteStates`: nothing jumps at this framework's events;
-    /// the answer is the next time event.
+    /// `fmi2NewDiscreteStates`: the model's discrete state follows its
+    /// continuous one (which may jump, e.g. a velocity to 0 where a rod
+    /// sticks); the answer says so and gives the next time event.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Failure> {
         let me = self.model_exchange()?;
+        let changed = (me.update_discrete_states)(&mut self.model);
         let next = (me.next_time_event)(&self.model);
         if let Some(t) = next
             && !(t.is_finite() && t > self.model.time())
@@ -1162,7 +1177,7 @@ impl<M: Model> Instance<M> {
             new_discrete_states_needed: false,
             terminate_simulation: false,
             nominals_of_continuous_states_changed: false,
-            values_of_continuous_states_changed: false,
+            values_of_continuous_states_changed: changed,
             next_event_time: next,
         })
     }

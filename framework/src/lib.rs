@@ -93,9 +93,9 @@ pub type DirectionalDerivative<M> = fn(&M, &[u32], &[u32], &[f64], &mut [f64]);
 /// Model Exchange (`<ModelExchange>`). The continuous states and their
 /// derivatives are rows of the variable table ([`Variable::state`],
 /// [`Variable::derivative_of`]), read and written through the rows'
-/// accessors; the model adds how the time reaches it and its time events.
-/// The framework has no event indicators: a model's non-smooth instants are
-/// time events.
+/// accessors; the model adds how the time reaches it, its time events and
+/// its state events: event indicators that are rows of the table too, and
+/// what changes at an event.
 pub struct ModelExchange<M: Model> {
     /// `fmi2SetTime`, with a time checked finite and not before the start:
     /// the time the continuous-time equations are evaluated at.
@@ -103,6 +103,28 @@ pub struct ModelExchange<M: Model> {
     /// The first time event strictly after the model's time, if any: asked
     /// when initialization ends and at every event (`nextEventTime`).
     pub next_time_event: fn(&M) -> Option<f64>,
+    /// The names of the table's rows (continuous Reals) that are the event
+    /// indicators, in their order (`numberOfEventIndicators`, FMI 3.0's
+    /// `ModelStructure/EventIndicator`): a state event is where one changes
+    /// sign.
+    pub event_indicators: &'static [&'static str],
+    /// At every event (`fmi2NewDiscreteStates`, `fmi3UpdateDiscreteStates`):
+    /// the model's discrete state follows its continuous state and inputs;
+    /// returns whether a continuous state was changed
+    /// (`valuesOfContinuousStatesChanged`). Must not allocate.
+    pub update_discrete_states: fn(&mut M) -> bool,
+}
+
+impl<M: Model> ModelExchange<M> {
+    /// Model Exchange without state events: the time and its time events.
+    pub const fn new(set_time: fn(&mut M, f64), next_time_event: fn(&M) -> Option<f64>) -> Self {
+        Self {
+            set_time,
+            next_time_event,
+            event_indicators: &[],
+            update_discrete_states: |_| false,
+        }
+    }
 }
 
 /// A named set of parameter values, set before initialization, that a model
@@ -147,10 +169,11 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         Ok(())
     }
 
-    /// Why this instance, as its parameters stand, cannot run as Model
-    /// Exchange (checked at `fmi2ExitInitializationMode` after
-    /// [`Model::exit_initialization`], for Model Exchange instances only).
-    fn check_model_exchange(&self) -> Result<(), String> {
+    /// For Model Exchange instances only, at `fmi2ExitInitializationMode`
+    /// after [`Model::exit_initialization`]: the set-up the importer's
+    /// integration needs, or why this instance, as its parameters stand,
+    /// cannot run as Model Exchange (then the model is restored as it was).
+    fn enter_model_exchange(&mut self) -> Result<(), String> {
         Ok(())
     }
 
@@ -205,6 +228,18 @@ pub fn continuous_states<M: Model>() -> Vec<(u32, u32)> {
             let state = table.iter().position(|w| Some(w.name) == v.derivative_of)?;
             Some((state as u32, i as u32))
         })
+        .collect()
+}
+
+/// The value references of the event indicators in their order (empty
+/// without Model Exchange).
+pub fn event_indicators<M: Model>() -> Vec<u32> {
+    let table = M::variables();
+    let names = M::MODEL_EXCHANGE.map_or(&[][..], |me| me.event_indicators);
+    names
+        .iter()
+        .filter_map(|name| table.iter().position(|v| v.name == *name))
+        .map(|i| i as u32)
         .collect()
 }
 
@@ -284,6 +319,19 @@ pub fn check_table<M: Model>() -> Result<(), String> {
                 "{} is the derivative of {state}, which is not a continuous state",
                 v.name
             ));
+        }
+    }
+    let indicators = M::MODEL_EXCHANGE.map_or(&[][..], |me| me.event_indicators);
+    for (i, name) in indicators.iter().enumerate() {
+        if indicators[..i].contains(name) {
+            return Err(format!("event indicator {name} is listed twice"));
+        }
+        match table.iter().find(|v| v.name == *name) {
+            None => return Err(format!("event indicator {name} is not a variable")),
+            Some(v) if v.ty() != Type::Real || v.variability != Variability::Continuous => {
+                return Err(format!("event indicator {name} is not a continuous Real"));
+            }
+            Some(_) => {}
         }
     }
     Ok(())

@@ -384,7 +384,7 @@ fn render<M: Model>(guid: &str, generation_date: Option<&'static str>) -> Result
         generation_tool: format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION")),
         generation_date,
         naming: "flat",
-        event_indicators: 0,
+        event_indicators: crate::event_indicators::<M>().len() as u32,
         model_exchange: capabilities.model_exchange.then_some(ModelExchangeXml {
             model_identifier: info.model_identifier,
             needs_execution_tool: false,

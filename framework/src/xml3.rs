@@ -130,7 +130,8 @@ struct ModelStructure {
     unknowns: Vec<Unknown>,
 }
 
-/// In the schema's order: Output, ContinuousStateDerivative, InitialUnknown
+/// In the schema's order: Output, ContinuousStateDerivative, InitialUnknown,
+/// EventIndicator
 /// (the standard's element names).
 #[derive(Serialize)]
 #[allow(clippy::enum_variant_names)]
@@ -138,6 +139,8 @@ enum Unknown {
     Output(Dependencies),
     ContinuousStateDerivative(Dependencies),
     InitialUnknown(Dependencies),
+    /// Listed without dependencies (which would be for debugging only).
+    EventIndicator(Dependencies),
 }
 
 #[derive(Serialize)]
@@ -253,6 +256,12 @@ fn render<M: Model>(token: &str) -> Result<String, String> {
                 })
             }),
     );
+    unknowns.extend(crate::event_indicators::<M>().into_iter().map(|vr| {
+        Unknown::EventIndicator(Dependencies {
+            value_reference: vr as usize,
+            dependencies: None,
+        })
+    }));
     let description = Description {
         fmi_version: "3.0",
         model_name: info.model_name,

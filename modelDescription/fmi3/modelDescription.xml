@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{f5072159-c084-b713-ecba-faa04a6002f4}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{53351587-1b3a-a5ad-a8d2-bcd7bc413824}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -8,6 +8,9 @@
     </Unit>
     <Unit name="A">
       <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
     </Unit>
     <Unit name="H">
       <BaseUnit kg="1" m="2" s="-2" A="-2"/>
@@ -124,44 +127,77 @@
     <Float64 name="V_bat" valueReference="53" description="Battery EMF (load_type 2): the bridge conducts while |V_emf| &gt; V_bat + 2 V_d" causality="parameter" variability="fixed" initial="exact" unit="V" start="12" min="0"/>
     <Float64 name="R_bat" valueReference="54" description="Battery series resistance (load_type 2)" causality="parameter" variability="fixed" initial="exact" unit="Ohm" start="0.05" min="0"/>
     <Float64 name="E_in" valueReference="55" description="Work done by the base on the strut since initialization ended, the integral of -F_base y' (0 before)" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="E_friction" valueReference="56" description="Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) and, with efficiency_model 1, in the transmission (F_t v less the power reaching the generator and the rotating inertia) since the start" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="E_stop" valueReference="57" description="Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="E_diode" valueReference="58" description="Energy lost in the diode bridge since the start, the integral of 2 V_d |I|" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="E_bat" valueReference="59" description="Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="E_friction" valueReference="56" description="Energy lost in friction at the rod (Coulomb F_c |v| and viscous c_v v^2) and, with efficiency_model 1, in the transmission (F_t v less the power reaching the generator and the rotating inertia) since the start" causality="output" variability="continuous" initial="calculated" unit="J" nominal="1"/>
+    <Float64 name="E_stop" valueReference="57" description="Energy lost in the end stops since the start (their damping, and the spring energy a clipped stop does not return)" causality="output" variability="continuous" initial="calculated" unit="J" nominal="1"/>
+    <Float64 name="E_diode" valueReference="58" description="Energy lost in the diode bridge since the start, the integral of 2 V_d |I|" causality="output" variability="continuous" initial="calculated" unit="J" nominal="1"/>
+    <Float64 name="E_bat" valueReference="59" description="Energy into the battery (load_type 2) since the start, the integral of V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated" unit="J" nominal="1"/>
     <Float64 name="E_stored" valueReference="60" description="Energy stored now: kinetic of the sprung mass m v_body^2 / 2 and of the rotating parts (m_eq - m) v^2 / 2, or with efficiency_model 1 J_m w_m^2 / 2 + (J_g + J_b) w_s^2 / 2, spring k z^2 / 2, end-stop and magnetic L_coil I^2 / 2" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Int32 name="mode" valueReference="61" description="Regime of the strut: 0 without extensions; else 100 (bridge: 1 conducting negative, 2 blocking, 3 conducting positive) + 10 (stop: 1 on the lower, 2 free, 3 on the upper, 0 and 4 on the lower and upper with the stop force clipped) + (rod: 1 sliding down, 2 stuck, 3 sliding up), with efficiency_model 1 plus 1000 (gearhead) and 10000 (screw) times the power's direction (1 toward the generator, 2 back-driven, 0 none: stuck)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="time" valueReference="62" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="I_coil" valueReference="62" description="Coil current as a continuous state (with L_coil &gt; 0 it is I; 0 without an inductance)" causality="output" variability="continuous" initial="calculated" unit="A" nominal="1"/>
+    <Float64 name="dI_coil" valueReference="63" description="Rate of the coil current, (V_emf - bridge threshold - R I) / L_coil while conducting (0 without an inductance)" causality="output" variability="continuous" initial="calculated" unit="A/s" derivative="62"/>
+    <Float64 name="P_friction" valueReference="64" description="Power lost in friction and, with efficiency_model 1, in the transmission (0 without extensions)" causality="output" variability="continuous" initial="calculated" unit="W" derivative="56"/>
+    <Float64 name="P_stop" valueReference="65" description="Power lost in the end stops (0 off them)" causality="output" variability="continuous" initial="calculated" unit="W" derivative="57"/>
+    <Float64 name="P_diode" valueReference="66" description="Power lost in the diode bridge, 2 V_d |I|" causality="output" variability="continuous" initial="calculated" unit="W" derivative="58"/>
+    <Float64 name="P_bat" valueReference="67" description="Power into the battery, V_bat |I| + R_bat I^2" causality="output" variability="continuous" initial="calculated" unit="W" derivative="59"/>
+    <Float64 name="exit_guard_1" valueReference="68" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="exit_guard_2" valueReference="69" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="exit_guard_3" valueReference="70" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="exit_guard_4" valueReference="71" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="exit_guard_5" valueReference="72" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="exit_guard_6" valueReference="73" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="exit_guard_7" valueReference="74" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="exit_guard_8" valueReference="75" description="Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="time" valueReference="76" description="Simulation time" causality="independent" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies=""/>
     <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies="16 19 20 21"/>
+    <Output valueReference="22" dependencies="16 19 20 21 62"/>
     <Output valueReference="23" dependencies="17 20"/>
     <Output valueReference="24" dependencies="18 21"/>
-    <Output valueReference="25" dependencies="16 19 20 21"/>
+    <Output valueReference="25" dependencies="16 19 20 21 62"/>
     <Output valueReference="26" dependencies="21"/>
     <Output valueReference="27" dependencies="21"/>
-    <Output valueReference="28" dependencies="16 21"/>
-    <Output valueReference="29" dependencies="16 21"/>
-    <Output valueReference="30" dependencies="16 19 20 21"/>
-    <Output valueReference="31" dependencies="16 19 20 21"/>
-    <Output valueReference="32" dependencies="16 21"/>
-    <Output valueReference="33" dependencies="16 21"/>
+    <Output valueReference="28" dependencies="16 21 62"/>
+    <Output valueReference="29" dependencies="16 21 62"/>
+    <Output valueReference="30" dependencies="16 19 20 21 62"/>
+    <Output valueReference="31" dependencies="16 19 20 21 62"/>
+    <Output valueReference="32" dependencies="16 21 62"/>
+    <Output valueReference="33" dependencies="16 21 62"/>
     <Output valueReference="34" dependencies=""/>
     <Output valueReference="35" dependencies=""/>
     <Output valueReference="36" dependencies="34"/>
     <Output valueReference="37" dependencies="16"/>
-    <Output valueReference="55" dependencies="18 20 21 34 35"/>
+    <Output valueReference="55" dependencies="18 20 21 34 35 56 57 58 59 62"/>
     <Output valueReference="56" dependencies=""/>
     <Output valueReference="57" dependencies=""/>
     <Output valueReference="58" dependencies=""/>
     <Output valueReference="59" dependencies=""/>
-    <Output valueReference="60" dependencies="18 20 21"/>
-    <Output valueReference="61" dependencies="16 19 20 21"/>
+    <Output valueReference="60" dependencies="18 20 21 62"/>
+    <Output valueReference="61" dependencies="16 19 20 21 62"/>
+    <Output valueReference="62" dependencies=""/>
+    <Output valueReference="63" dependencies="16 21 62"/>
+    <Output valueReference="64" dependencies="16 19 20 21 62"/>
+    <Output valueReference="65" dependencies="20 21"/>
+    <Output valueReference="66" dependencies="16 21 62"/>
+    <Output valueReference="67" dependencies="21 62"/>
+    <Output valueReference="68" dependencies=""/>
+    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="70" dependencies=""/>
+    <Output valueReference="71" dependencies=""/>
+    <Output valueReference="72" dependencies=""/>
+    <Output valueReference="73" dependencies=""/>
+    <Output valueReference="74" dependencies=""/>
+    <Output valueReference="75" dependencies=""/>
     <ContinuousStateDerivative valueReference="21" dependencies="21"/>
-    <ContinuousStateDerivative valueReference="22" dependencies="16 19 20 21"/>
-    <ContinuousStateDerivative valueReference="32" dependencies="16 21"/>
-    <ContinuousStateDerivative valueReference="33" dependencies="16 21"/>
+    <ContinuousStateDerivative valueReference="22" dependencies="16 19 20 21 62"/>
+    <ContinuousStateDerivative valueReference="32" dependencies="16 21 62"/>
+    <ContinuousStateDerivative valueReference="33" dependencies="16 21 62"/>
+    <ContinuousStateDerivative valueReference="63" dependencies="16 21 62"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="16 19 20 21 62"/>
+    <ContinuousStateDerivative valueReference="65" dependencies="20 21"/>
+    <ContinuousStateDerivative valueReference="66" dependencies="16 21 62"/>
+    <ContinuousStateDerivative valueReference="67" dependencies="21 62"/>
     <InitialUnknown valueReference="20"/>
     <InitialUnknown valueReference="21"/>
     <InitialUnknown valueReference="22"/>
@@ -190,5 +226,27 @@
     <InitialUnknown valueReference="59"/>
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+    <InitialUnknown valueReference="66"/>
+    <InitialUnknown valueReference="67"/>
+    <InitialUnknown valueReference="68"/>
+    <InitialUnknown valueReference="69"/>
+    <InitialUnknown valueReference="70"/>
+    <InitialUnknown valueReference="71"/>
+    <InitialUnknown valueReference="72"/>
+    <InitialUnknown valueReference="73"/>
+    <InitialUnknown valueReference="74"/>
+    <InitialUnknown valueReference="75"/>
+    <EventIndicator valueReference="68"/>
+    <EventIndicator valueReference="69"/>
+    <EventIndicator valueReference="70"/>
+    <EventIndicator valueReference="71"/>
+    <EventIndicator valueReference="72"/>
+    <EventIndicator valueReference="73"/>
+    <EventIndicator valueReference="74"/>
+    <EventIndicator valueReference="75"/>
   </ModelStructure>
 </fmiModelDescription>

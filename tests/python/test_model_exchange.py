@@ -1,7 +1,8 @@
 """Model Exchange through fmpy: both FMUs validate with <ModelExchange> beside
-<CoSimulation>, CVode at rtol 1e-10 lands on the exact Co-Simulation answer,
-the Euler solver converges at first order, and QuarterCarRoad's bump edges
-are time events."""
+<CoSimulation>, CVode at rtol 1e-10 lands on the exact Co-Simulation answer
+(with the extensions on too, through their event indicators), the Euler
+solver converges at first order, and QuarterCarRoad's bump edges are time
+events."""
 
 import fmpy
 import numpy as np
@@ -21,18 +22,32 @@ def test_both_interfaces_in_one_valid_description(fmu):
     assert validate_fmu(fmu) == []
     md = fmpy.read_model_description(fmu, validate=True)
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
-    assert md.numberOfEventIndicators == 0
     states = [d.variable.derivative.name for d in md.derivatives]
     assert md.numberOfContinuousStates == len(states) > 0
     if fmu == EHSA:
-        assert states == ["z", "v", "E_load", "E_int"]
-        assert [d.variable.name for d in md.derivatives] == ["v", "a", "P_load", "P_int"]
-        # der(z) = v depends on v only; der(v) = a on both states and the
-        # inputs that drive it.
+        # The extensions' exit guards, a regime's at most 8.
+        assert md.numberOfEventIndicators == 8
+        losses = ["E_friction", "E_stop", "E_diode", "E_bat"]
+        assert states == ["z", "v", "E_load", "E_int", "I_coil", *losses]
+        assert [d.variable.name for d in md.derivatives] == [
+            "v",
+            "a",
+            "P_load",
+            "P_int",
+            "dI_coil",
+            "P_friction",
+            "P_stop",
+            "P_diode",
+            "P_bat",
+        ]
+        # der(z) = v depends on v only; der(v) = a on the states and the
+        # inputs that drive it (the coil's current with an inductance).
         deps = {d.variable.name: sorted(v.name for v in d.dependencies) for d in md.derivatives}
         assert deps["v"] == ["v"]
-        assert deps["a"] == ["R_load", "a_base", "v", "z"]
-        assert deps["P_load"] == ["R_load", "v"]
+        assert deps["a"] == ["I_coil", "R_load", "a_base", "v", "z"]
+        assert deps["P_load"] == ["I_coil", "R_load", "v"]
+    else:
+        assert md.numberOfEventIndicators == 0
 
 
 def _final(result, name):
@@ -48,7 +63,10 @@ def test_cvode_lands_on_the_exact_co_simulation_answer(case):
         EHSA,
         fmi_type="ModelExchange",
         solver="CVode",
-        relative_tolerance=1e-10,
+        # CVode's error norm is a root mean square over the 9 states; the
+        # extensions' 5 stay 0 here and dilute it by sqrt(4 / 9): 6.7e-11 is
+        # the 1e-10 that the 4 moving states had alone.
+        relative_tolerance=6.7e-11,
         validate=True,
         start_values=start,
         stop_time=20.0,
@@ -65,6 +83,51 @@ def test_cvode_lands_on_the_exact_co_simulation_answer(case):
     # absolute tolerance is rtol times the 1e-2 m nominal).
     scale = np.max(np.abs(exact["z"]))
     assert np.max(np.abs(me["z"] - exact["z"])) <= 1e-6 * scale
+
+
+# The realistic harvester: friction with sticking, +-1.5 mm stops, the 12-V
+# battery behind the bridge; then also a coil and the power-flow model.
+REALISTIC = dict(F_c=300.0, F_s=400.0, c_v=50.0, stroke_max=0.0015, k_stop=1e6, c_stop=500.0, load_type=2)
+COIL = dict(REALISTIC, L_coil=0.01, efficiency_model=1)
+
+
+EHSA3 = str(paths.fmu("BallScrewEHSA").parent / "fmi3" / "BallScrewEHSA.fmu")
+
+
+@pytest.mark.parametrize(
+    "fmu, start",
+    [(EHSA, REALISTIC), (EHSA, COIL), (EHSA3, COIL)],
+    ids=["realistic", "coil_power_flow", "coil_power_flow_fmi3"],
+)
+def test_cvode_through_the_regime_switches_lands_on_co_simulation(fmu, start):
+    """fmpy's CVode locates each exit by its event indicator, and at the
+    event the FMU switches regime (setting a stuck rod's velocity to 0):
+    the energies and the stroke land on Co-Simulation's exact answer, and
+    the run passes through the same regimes (FMI 2.0, and FMI 3.0's
+    fmi3UpdateDiscreteStates)."""
+    out = ["z", "E_int", "E_friction", "E_stop", "E_diode", "E_bat", "E_in", "mode"]
+    cs = fmpy.simulate_fmu(fmu, start_values=start, stop_time=2.0, output_interval=1e-3, output=out)
+    me = fmpy.simulate_fmu(
+        fmu,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-10,
+        validate=True,
+        start_values=start,
+        stop_time=2.0,
+        output_interval=1e-3,
+        output=out,
+    )
+    assert me["time"][-1] == pytest.approx(2.0)
+    assert set(me["mode"]) == set(cs["mode"]) and len(set(cs["mode"])) > 5
+    # CVode's error at rtol 1e-10 over some 300 events, each located to its
+    # root tolerance: measured 2e-9 to 9e-8 relative; a switch missed or a
+    # wrong rate is of order 1.
+    for name in out[1:-1]:
+        got, want = _final(me, name), _final(cs, name)
+        assert abs(got - want) <= 1e-6 * max(abs(want), 1e-3), f"{name}: CVode {got}, exact {want}"
+    assert _final(cs, "E_friction") > 1.0 and _final(cs, "E_bat") > 0.1
+    assert abs(_final(me, "z") - _final(cs, "z")) <= 1e-6 * np.max(np.abs(cs["z"]))
 
 
 def test_euler_converges_at_first_order():

@@ -491,7 +491,7 @@ pub unsafe fn get_count<M: Model>(c: fmi3Instance, call: Call3, n: *mut size_t) 
             let out = slice_mut(n, 1, "the count")?;
             out[0] = match call {
                 Call3::GetNumberOfContinuousStates => inst.number_of_states(),
-                _ => 0, // no event indicators
+                _ => inst.number_of_event_indicators(),
             };
             Ok(Status::Ok)
         })

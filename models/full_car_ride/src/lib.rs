@@ -1432,10 +1432,10 @@ impl Model for FullCarRide {
     });
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
     // The bump's edges (front and rear axle) are time events.
-    const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange {
-        set_time: |q, t| q.time = t,
-        next_time_event: |q| q.system().next_edge(q.time, f64::INFINITY),
-    });
+    const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange::new(
+        |q, t| q.time = t,
+        |q| q.system().next_edge(q.time, f64::INFINITY),
+    ));
 }
 
 /// The model's part of documentation/index.html.

@@ -576,10 +576,10 @@ impl Model for QuarterCarRoad {
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
     // The bump's edges are where the road's curvature jumps: time events,
     // so that a solver steps onto them rather than across.
-    const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange {
-        set_time: |q, t| q.time = t,
-        next_time_event: |q| q.system().road().next_edge(q.time, f64::INFINITY),
-    });
+    const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange::new(
+        |q, t| q.time = t,
+        |q| q.system().road().next_edge(q.time, f64::INFINITY),
+    ));
 }
 
 /// The model's part of documentation/index.html.
