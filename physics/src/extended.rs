@@ -1448,6 +1448,20 @@ mod tests {
         ..ALL
     };
 
+    /// Each extension alone, and together, in both efficiency models.
+    const EACH: [Extensions; 10] = [
+        STICKY,
+        VISCOUS,
+        STOPS,
+        BRIDGE,
+        BATTERY,
+        COIL,
+        COIL_BATTERY,
+        ALL,
+        POWER,
+        POWER_ALL,
+    ];
+
     fn run(ext: Extensions, step: f64, duration: f64) -> ExtendedHarvester {
         let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
         h.advance_to(duration, step);
@@ -1527,19 +1541,7 @@ mod tests {
             let why = ext.check().expect_err(name);
             assert!(why.starts_with(name), "{why}");
         }
-        for ext in [
-            Extensions::OFF,
-            STICKY,
-            VISCOUS,
-            STOPS,
-            BRIDGE,
-            BATTERY,
-            COIL,
-            COIL_BATTERY,
-            ALL,
-            POWER,
-            POWER_ALL,
-        ] {
+        for ext in std::iter::once(Extensions::OFF).chain(EACH) {
             assert_eq!(ext.check(), Ok(()));
         }
         assert!(Extensions::OFF.is_off() && !ALL.is_off() && !POWER.is_off());
@@ -1552,18 +1554,7 @@ mod tests {
     #[test]
     fn the_rates_are_the_derivatives_of_the_exact_solution() {
         const H: f64 = 1e-8;
-        for ext in [
-            STICKY,
-            VISCOUS,
-            STOPS,
-            BRIDGE,
-            BATTERY,
-            COIL,
-            COIL_BATTERY,
-            ALL,
-            POWER,
-            POWER_ALL,
-        ] {
+        for ext in EACH {
             let mut at = run(ext, 1e-3, 0.05);
             let mut checked = 0;
             for _ in 0..400 {
