@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{53351587-1b3a-a5ad-a8d2-bcd7bc413824}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="8">
+<fmiModelDescription fmiVersion="2.0" modelName="BallScrewEHSA" guid="{a1d9f5d6-5104-542d-d209-b0a20f2d3c14}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat" numberOfEventIndicators="8">
   <ModelExchange modelIdentifier="BallScrewEHSA" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -333,14 +333,14 @@
       <Unknown index="66" dependencies="21 22"/>
       <Unknown index="67" dependencies="17 22 63"/>
       <Unknown index="68" dependencies="22 63"/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
+      <Unknown index="69" dependencies="17 20 21 22 63"/>
+      <Unknown index="70" dependencies="17 20 21 22 63"/>
+      <Unknown index="71" dependencies="17 20 21 22 63"/>
+      <Unknown index="72" dependencies="17 20 21 22 63"/>
+      <Unknown index="73" dependencies="17 20 21 22 63"/>
+      <Unknown index="74" dependencies="17 20 21 22 63"/>
+      <Unknown index="75" dependencies="17 20 21 22 63"/>
+      <Unknown index="76" dependencies="17 20 21 22 63"/>
     </Outputs>
     <Derivatives>
       <Unknown index="22" dependencies="22"/>

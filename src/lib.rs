@@ -119,7 +119,7 @@ macro_rules! guard {
             "1",
             |e: &BallScrewEhsa| e.guards()[$slot],
             Slot::Guard($slot),
-            &[],
+            &["z", "v", "I_coil", "R_load", "a_base"],
             "Event indicator: the guard of the current regime's exit in this slot, in the guarded quantity's unit (N, m, m/s, V or A); the regime is left where it turns positive. -1 where the regime has fewer exits, and without extensions",
         )
     };
@@ -1127,6 +1127,71 @@ impl BallScrewEhsa {
         }
     }
 
+    /// `fmi2GetDirectionalDerivative`: the paper's model by forward-mode
+    /// duals, exact; with the extensions on by central differences.
+    fn any_directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) {
+        if self.with_extended(|_| ()).is_none() {
+            return self.directional_derivative(unknowns, knowns, seed, out);
+        }
+        self.central_differences(unknowns, knowns, seed, out);
+    }
+
+    /// With the extensions on, in the regime that holds (the equations an
+    /// integrator sees between events): each seeded known moved by
+    /// +-1e-5 of its magnitude (at least its nominal, or 1), the unknowns
+    /// read at both, and the state put back bit for bit. In a regime the
+    /// outputs and rates are polynomials of degree at most 2 in the states
+    /// and in `y_base`, `v_base`, `a_base`, so their central differences are
+    /// exact but for rounding (about 1e-11 of the values over the move);
+    /// `R_load` and the parameters (Initialization Mode) enter rationally:
+    /// a truncation of about 1e-10 relative.
+    fn central_differences(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) {
+        const MOVE: f64 = 1e-5;
+        const CHUNK: usize = VARIABLES.len();
+        let table = Self::variables();
+        let saved_harvester = self.harvester.clone();
+        let (saved_ext, saved_held) = (self.ext, self.held);
+        let saved_extended = self
+            .extended
+            .as_deref()
+            .map(|x| (x.z, x.v, x.current, x.v_base, x.a_base, x.r_load, x.energies));
+        let restore = |m: &mut Self| {
+            m.harvester.clone_from(&saved_harvester);
+            (m.ext, m.held) = (saved_ext, saved_held);
+            if let (Some(x), Some(saved)) = (m.extended.as_deref_mut(), saved_extended) {
+                (x.z, x.v, x.current, x.v_base, x.a_base, x.r_load, x.energies) = saved;
+            }
+        };
+        out.fill(0.0);
+        let (mut plus, mut minus) = ([0.0; CHUNK], [0.0; CHUNK]);
+        for (&k, &s) in knowns.iter().zip(seed) {
+            let known = &table[k as usize];
+            let set = match (known.state, known.access) {
+                (Some(state), _) => state.set,
+                (None, fmu_framework::Access::Real { set: Some(set), .. }) => set,
+                _ => continue,
+            };
+            if s == 0.0 {
+                continue;
+            }
+            let value = known.value(self);
+            let step = MOVE * value.abs().max(known.state.map_or(1.0, |state| state.nominal));
+            let (high, low) = (value + step, value - step);
+            for (start, chunk) in unknowns.chunks(CHUNK).enumerate() {
+                let n = chunk.len();
+                set(self, high);
+                self.get_reals(chunk, &mut plus[..n]);
+                restore(self);
+                set(self, low);
+                self.get_reals(chunk, &mut minus[..n]);
+                restore(self);
+                for (o, (p, m)) in out[start * CHUNK..].iter_mut().zip(plus.iter().zip(&minus)).take(n) {
+                    *o += s * (p - m) / (high - low);
+                }
+            }
+        }
+    }
+
     fn directional_derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) {
         // One forward-mode pass: every known carries its seed.
         let table = Self::variables();
@@ -1268,8 +1333,13 @@ impl Model for BallScrewEhsa {
     fn derivatives_refused(&self) -> Option<&'static str> {
         (self.extended.is_some() || !self.ext.is_off()).then_some(())
             .map(|_| {
-            "output and directional derivatives are those of the paper's linear model and are not given with the extensions on (not implemented yet)"
+            "output derivatives are those of the paper's linear model and are not given with the extensions on (not implemented yet)"
         })
+    }
+
+    /// With the extensions on, by central differences in the regime.
+    fn directional_derivatives_refused(&self) -> Option<&'static str> {
+        None
     }
 
     fn check_state(&self) -> Result<(), String> {
@@ -1323,7 +1393,7 @@ impl Model for BallScrewEhsa {
         max_order: 1,
         get: Self::output_derivative,
     });
-    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
+    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::any_directional_derivative);
     /// Every extension on, at values that switch regimes many times a
     /// second (the rod sticks, hits its 0.5-mm stops, the bridge opens and
     /// closes into the battery, the power through the gearhead and screw
@@ -1431,8 +1501,11 @@ E_friction + E_stop + E_diode + E_bat + E_stored - E_stored(0)</code> (with
 With extensions on, Model Exchange integrates the regime's rates, with the coil current
 <code>I_coil</code> and the losses as states, and its event indicators
 <code>exit_guard_1</code> to <code>exit_guard_8</code> are the guards of the regime's exits: at
-an event the regime switches (a stuck rod's velocity is set to 0). No output or directional
-derivatives with extensions on.</p>
+an event the regime switches (a stuck rod's velocity is set to 0). With extensions on,
+<code>fmi2GetDirectionalDerivative</code> gives the current regime's derivatives by central
+differences (exact but for rounding in the states and the continuous inputs, in which a
+regime's outputs are at most quadratic; about 1e-10 relative in <code>R_load</code>), and
+output derivatives are not given.</p>
 <h3>Using it</h3>
 <p>With the start values this is the paper's headline case (hard spring, 24 kg, 10 mm at 6.81 Hz,
 490 &Omega;). Set <code>A = 0</code> and drive <code>y_base</code>, <code>v_base</code>,

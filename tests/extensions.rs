@@ -377,21 +377,38 @@ fn extended_steps_beyond_the_piece_budget_are_discarded_unchanged() {
     );
 }
 
+/// With the extensions on, directional derivatives are the current regime's:
+/// with viscous friction only, sliding, `a = (-m y'' - k z - (c_eq + c_v) v) /
+/// m_eq`, so `d a / d a_base = -m / m_eq` and `d F_base / d a_base = -m (1 -
+/// m / m_eq)`; reading them changes nothing. Output derivatives are refused.
 #[test]
-fn derivatives_are_refused_with_extensions_on() {
+fn directional_derivatives_with_extensions_on_are_the_regimes() {
     let fmu = extended(&[("c_v", 10.0)], &[]);
-    let (a, a_base) = (vr("a"), vr("a_base"));
-    let mut d = 0.0;
-    let status = unsafe { fmi2GetDirectionalDerivative(fmu.c, &a, 1, &a_base, 1, &1.0, &mut d) };
+    fmu.run(10, 1e-3);
+    let before: Vec<u64> = fmu.get_all().iter().map(|x| x.to_bits()).collect();
+    let (m, m_eq) = (fmu.get("m"), fmu.get("m_eq"));
+    let unknowns = [vr("a"), vr("F_base")];
+    let mut d = [0.0; 2];
+    let a_base = vr("a_base");
+    let status = unsafe { fmi2GetDirectionalDerivative(fmu.c, unknowns.as_ptr(), 2, &a_base, 1, &1.0, d.as_mut_ptr()) };
+    assert_eq!(status, OK, "{:?}", fmu.log.messages());
+    // The central difference of a function linear in a_base: exact but for
+    // the rounding of the values over the 1e-5 move (1e-11 relative).
+    let expected = [-m / m_eq, -m * (1.0 - m / m_eq)];
+    for (got, want) in d.iter().zip(expected) {
+        assert!((got - want).abs() <= 1e-9 * want.abs(), "{d:?} vs {expected:?}");
+    }
+    let after: Vec<u64> = fmu.get_all().iter().map(|x| x.to_bits()).collect();
+    assert_eq!(before, after, "a directional derivative moved the state");
+    let a = vr("a");
+    let mut rate = 0.0;
+    let status = unsafe { fmi2GetRealOutputDerivatives(fmu.c, &a, 1, &1, &mut rate) };
     assert_eq!(status, ERROR);
     assert!(
         fmu.log.last().contains("not given with the extensions on"),
         "{}",
         fmu.log.last()
     );
-    let fmu = extended(&[("c_v", 10.0)], &[]);
-    let status = unsafe { fmi2GetRealOutputDerivatives(fmu.c, &a, 1, &1, &mut d) };
-    assert_eq!(status, ERROR);
 }
 
 #[test]

@@ -456,9 +456,13 @@ fn model_structure_dependencies_match_the_jacobian() {
         .collect();
     for (i, var) in table.iter().enumerate() {
         // Partial derivatives are of Reals (mode is an Integer). The
-        // extensions' rates are 0 without them: their dependencies are those
-        // of the extended regimes (tests/extensions.rs, Model Exchange).
-        let extension_rate = matches!(var.tag, ballscrew_ehsa::Slot::Power(_) | ballscrew_ehsa::Slot::CoilRate);
+        // extensions' rates and exit guards are constant without them: their
+        // dependencies are those of the extended regimes, which the
+        // conformance suite's Jacobian check covers in each configuration.
+        let extension_rate = matches!(
+            var.tag,
+            ballscrew_ehsa::Slot::Power(_) | ballscrew_ehsa::Slot::CoilRate | ballscrew_ehsa::Slot::Guard(_)
+        );
         if var.causality != ballscrew_ehsa::fmi::Causality::Output
             || var.ty() != ballscrew_ehsa::fmi::Type::Real
             || extension_rate

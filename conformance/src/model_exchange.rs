@@ -171,6 +171,11 @@ fn ready_in<T: Target>(fmu: &Fmu<T>, config: &fmu_framework::Configuration, inpu
 }
 
 pub fn me_driven_to<T: Target>(state: MeReached) -> Fmu<T> {
+    me_driven_in::<T>(&crate::configurations::DEFAULT, state)
+}
+
+/// [`me_driven_to`] with `config`'s values.
+pub fn me_driven_in<T: Target>(config: &fmu_framework::Configuration, state: MeReached) -> Fmu<T> {
     let roles = Roles::of::<T>();
     let fmu = Fmu::<T>::instantiate_as("driven", MODEL_EXCHANGE);
     let api = fmu.api();
@@ -179,6 +184,7 @@ pub fn me_driven_to<T: Target>(state: MeReached) -> Fmu<T> {
         return fmu;
     }
     assert_eq!(unsafe { (api.fmi2SetupExperiment)(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+    fmu.configure(config);
     assert_eq!(unsafe { (api.fmi2EnterInitializationMode)(fmu.c) }, OK);
     if state == MeReached::InitializationMode {
         return fmu;
@@ -806,7 +812,13 @@ pub fn jacobian_matches_finite_differences<T: Target>() {
     if !has_model_exchange::<T>() {
         return instantiation_as_each_interface::<T>();
     }
-    let fmu = me_driven_to::<T>(MeReached::ContinuousTimeMode);
+    for config in crate::configurations::every::<T>() {
+        jacobian_matches_finite_differences_in::<T>(config);
+    }
+}
+
+fn jacobian_matches_finite_differences_in<T: Target>(config: &fmu_framework::Configuration) {
+    let fmu = me_driven_in::<T>(config, MeReached::ContinuousTimeMode);
     let api = fmu.api();
     if !capabilities::<T::M>().provides_directional_derivative {
         let (s, d) = continuous_states::<T::M>()[0];
@@ -834,7 +846,7 @@ pub fn jacobian_matches_finite_differences<T: Target>() {
     let read = |fmu: &Fmu<T>| -> Vec<f64> { unknowns.iter().map(|&u| fmu.get_vr(u)).collect() };
     let x0 = states(&fmu);
     let mut changes = vec![false; unknowns.len()];
-    let mut nonzero = vec![false; unknowns.len()];
+    let mut moves = vec![false; unknowns.len()];
     for &k in &knowns {
         let known = &table[k as usize];
         let position = pairs.iter().position(|&(s, _)| s == k);
@@ -848,7 +860,7 @@ pub fn jacobian_matches_finite_differences<T: Target>() {
         };
         let dx = 1e-6 * scale;
         let shifted = |delta: f64| -> Vec<f64> {
-            let probe = me_driven_to::<T>(MeReached::ContinuousTimeMode);
+            let probe = me_driven_in::<T>(config, MeReached::ContinuousTimeMode);
             match position {
                 Some(i) => {
                     let mut x = x0.clone();
@@ -890,7 +902,8 @@ pub fn jacobian_matches_finite_differences<T: Target>() {
             let tolerance = 1e-6 * dd.abs().max(fd.abs()) + floor;
             assert!(
                 (dd - fd).abs() <= tolerance,
-                "d {} / d {}: fmi2GetDirectionalDerivative {dd}, central difference {fd}",
+                "{}: d {} / d {}: fmi2GetDirectionalDerivative {dd}, central difference {fd}",
+                config.name,
                 unknown.name,
                 known.name
             );
@@ -898,25 +911,28 @@ pub fn jacobian_matches_finite_differences<T: Target>() {
             if !listed {
                 assert!(
                     fd.abs() <= floor && dd.abs() <= floor,
-                    "{} changes with {} (d = {dd}) but does not list it in its dependencies",
+                    "{}: {} changes with {} (d = {dd}) but does not list it in its dependencies",
+                    config.name,
                     unknown.name,
                     known.name
                 );
             } else {
                 changes[j] |= fd.abs() > floor;
             }
-            nonzero[j] |= plus[j] != 0.0 || minus[j] != 0.0 || base[j] != 0.0;
+            moves[j] |= plus[j] != base[j] || minus[j] != base[j];
         }
     }
     // A listed dependency may vanish for some parameter values (a tyre
     // damping of 0), but not all of an unknown's at once, unless the
-    // unknown is 0 throughout (opt-in physics switched off, whose
-    // dependencies are those it has when on).
+    // unknown stays as it is whatever moves (opt-in physics switched off,
+    // or a regime in which it is constant, whose dependencies are those it
+    // has where it moves).
     for (j, &u) in unknowns.iter().enumerate() {
         let unknown = &table[u as usize];
         assert!(
-            changes[j] || unknown.depends_on.is_empty() || !nonzero[j],
-            "{} changes with none of the dependencies it lists",
+            changes[j] || unknown.depends_on.is_empty() || !moves[j],
+            "{}: {} changes with none of the dependencies it lists",
+            config.name,
             unknown.name
         );
     }

@@ -147,19 +147,30 @@ pub fn directional_derivatives_allocate_nothing<T: Target>() {
     let (Some((unknown, known)), true) = (roles.dependency, Roles::provides_directional_derivative::<T>()) else {
         return;
     };
-    let fmu = Fmu::<T>::ready(&[]);
-    let api = fmu.api();
-    fmu.run(10, 1e-3);
-    let n = allocations(|| {
-        for _ in 0..10_000 {
-            let mut d = 0.0;
-            assert_eq!(
-                unsafe { (api.fmi2GetDirectionalDerivative)(fmu.c, &unknown, 1, &known, 1, &1.0, &mut d) },
-                OK
-            );
-        }
-    });
-    assert_eq!(n, 0, "allocations in 10,000 fmi2GetDirectionalDerivative");
+    // In every configuration: a model's opt-in physics may take another
+    // path to its derivatives.
+    for config in every::<T>() {
+        let fmu = Fmu::<T>::ready_in(config);
+        let api = fmu.api();
+        fmu.run(10, 1e-3);
+        let n = allocations(|| {
+            for _ in 0..10_000 {
+                let mut d = 0.0;
+                assert_eq!(
+                    unsafe { (api.fmi2GetDirectionalDerivative)(fmu.c, &unknown, 1, &known, 1, &1.0, &mut d) },
+                    OK,
+                    "{}: {:?}",
+                    config.name,
+                    fmu.log.last()
+                );
+            }
+        });
+        assert_eq!(
+            n, 0,
+            "{}: allocations in 10,000 fmi2GetDirectionalDerivative",
+            config.name
+        );
+    }
 }
 
 pub fn fmu_state_in_place_allocates_nothing<T: Target>() {

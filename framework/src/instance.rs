@@ -942,10 +942,10 @@ impl<M: Model> Instance<M> {
                 return Err(format!("seed {s} for {} is not finite", var.name));
             }
         }
-        if let Some(why) = self.model.derivatives_refused() {
+        if let Some(why) = self.model.directional_derivatives_refused() {
             return Err(why.into());
         }
-        derivative(&self.model, unknowns, knowns, seed, out);
+        derivative(&mut self.model, unknowns, knowns, seed, out);
         match unknowns.iter().zip(out.iter()).find(|(_, x)| !x.is_finite()) {
             Some((&vr, &x)) => Err(not_finite(&format!("d {}", M::variables()[vr as usize].name), x)),
             None => Ok(()),

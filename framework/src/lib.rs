@@ -87,8 +87,10 @@ pub struct OutputDerivatives<M: Model> {
 /// `out_i = sum_j d unknown_i / d known_j * seed_j`, for value references the
 /// framework has checked (unknowns: outputs, and calculated parameters in
 /// Initialization Mode; knowns: inputs, and parameters in Initialization
-/// Mode). Must not allocate.
-pub type DirectionalDerivative<M> = fn(&M, &[u32], &[u32], &[f64], &mut [f64]);
+/// Mode). Must not allocate. The model is lent mutably so that it may
+/// evaluate itself at moved knowns, in place; it must leave itself as it
+/// was, bit for bit.
+pub type DirectionalDerivative<M> = fn(&mut M, &[u32], &[u32], &[f64], &mut [f64]);
 
 /// Model Exchange (`<ModelExchange>`). The continuous states and their
 /// derivatives are rows of the variable table ([`Variable::state`],
@@ -182,6 +184,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// answered wrongly.
     fn derivatives_refused(&self) -> Option<&'static str> {
         None
+    }
+
+    /// Why directional derivatives cannot be given, if so (by default, as
+    /// for [`Model::derivatives_refused`]).
+    fn directional_derivatives_refused(&self) -> Option<&'static str> {
+        self.derivatives_refused()
     }
 
     /// (Re)starts the run at `start_time` (`fmi2EnterInitializationMode`).

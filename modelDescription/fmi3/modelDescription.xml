@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{53351587-1b3a-a5ad-a8d2-bcd7bc413824}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="BallScrewEHSA" instantiationToken="{a1d9f5d6-5104-542d-d209-b0a20f2d3c14}" description="Ball-screw energy-harvesting shock absorber (1-DOF quarter car with a ball screw, gearhead and DC generator on a resistive load), integrated exactly" author="BS-EHSA project" version="0.1.0" generationTool="fmu_framework 0.1.0" generationDateAndTime="2026-12-16T00:00:00Z" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="BallScrewEHSA" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="false"/>
   <UnitDefinitions>
@@ -181,14 +181,14 @@
     <Output valueReference="65" dependencies="20 21"/>
     <Output valueReference="66" dependencies="16 21 62"/>
     <Output valueReference="67" dependencies="21 62"/>
-    <Output valueReference="68" dependencies=""/>
-    <Output valueReference="69" dependencies=""/>
-    <Output valueReference="70" dependencies=""/>
-    <Output valueReference="71" dependencies=""/>
-    <Output valueReference="72" dependencies=""/>
-    <Output valueReference="73" dependencies=""/>
-    <Output valueReference="74" dependencies=""/>
-    <Output valueReference="75" dependencies=""/>
+    <Output valueReference="68" dependencies="16 19 20 21 62"/>
+    <Output valueReference="69" dependencies="16 19 20 21 62"/>
+    <Output valueReference="70" dependencies="16 19 20 21 62"/>
+    <Output valueReference="71" dependencies="16 19 20 21 62"/>
+    <Output valueReference="72" dependencies="16 19 20 21 62"/>
+    <Output valueReference="73" dependencies="16 19 20 21 62"/>
+    <Output valueReference="74" dependencies="16 19 20 21 62"/>
+    <Output valueReference="75" dependencies="16 19 20 21 62"/>
     <ContinuousStateDerivative valueReference="21" dependencies="21"/>
     <ContinuousStateDerivative valueReference="22" dependencies="16 19 20 21 62"/>
     <ContinuousStateDerivative valueReference="32" dependencies="16 21 62"/>

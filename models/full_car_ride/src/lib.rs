@@ -1430,7 +1430,8 @@ impl Model for FullCarRide {
         max_order: 1,
         get: Self::output_derivative,
     });
-    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
+    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> =
+        Some(|m, unknowns, knowns, seed, out| m.directional_derivative(unknowns, knowns, seed, out));
     // The bump's edges (front and rear axle) are time events.
     const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange::new(
         |q, t| q.time = t,

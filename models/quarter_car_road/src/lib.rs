@@ -573,7 +573,8 @@ impl Model for QuarterCarRoad {
         max_order: 1,
         get: Self::output_derivative,
     });
-    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::directional_derivative);
+    const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> =
+        Some(|m, unknowns, knowns, seed, out| m.directional_derivative(unknowns, knowns, seed, out));
     // The bump's edges are where the road's curvature jumps: time events,
     // so that a solver steps onto them rather than across.
     const MODEL_EXCHANGE: Option<ModelExchange<Self>> = Some(ModelExchange::new(
