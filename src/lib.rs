@@ -785,6 +785,39 @@ pub struct BallScrewEhsa {
     held: Held,
 }
 
+/// What a derivative by differences moves, to be put back bit for bit.
+struct Saved {
+    harvester: Harvester,
+    ext: Extensions,
+    held: Held,
+    extended: Option<ExtendedMoved>,
+}
+
+/// The extended state's fields a difference moves.
+type ExtendedMoved = (f64, f64, f64, f64, f64, [f64; 3], f64, physics::extended::Energies);
+
+impl Saved {
+    fn of(m: &BallScrewEhsa) -> Self {
+        Self {
+            harvester: m.harvester.clone(),
+            ext: m.ext,
+            held: m.held,
+            extended: m
+                .extended
+                .as_deref()
+                .map(|x| (x.time, x.z, x.v, x.current, x.v_base, x.a_base, x.r_load, x.energies)),
+        }
+    }
+
+    fn restore(&self, m: &mut BallScrewEhsa) {
+        m.harvester.clone_from(&self.harvester);
+        (m.ext, m.held) = (self.ext, self.held);
+        if let (Some(x), Some(saved)) = (m.extended.as_deref_mut(), self.extended) {
+            (x.time, x.z, x.v, x.current, x.v_base, x.a_base, x.r_load, x.energies) = saved;
+        }
+    }
+}
+
 /// The coil current and the extensions' losses as Model Exchange states,
 /// with the extensions off.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -1149,19 +1182,7 @@ impl BallScrewEhsa {
         const MOVE: f64 = 1e-5;
         const CHUNK: usize = VARIABLES.len();
         let table = Self::variables();
-        let saved_harvester = self.harvester.clone();
-        let (saved_ext, saved_held) = (self.ext, self.held);
-        let saved_extended = self
-            .extended
-            .as_deref()
-            .map(|x| (x.z, x.v, x.current, x.v_base, x.a_base, x.r_load, x.energies));
-        let restore = |m: &mut Self| {
-            m.harvester.clone_from(&saved_harvester);
-            (m.ext, m.held) = (saved_ext, saved_held);
-            if let (Some(x), Some(saved)) = (m.extended.as_deref_mut(), saved_extended) {
-                (x.z, x.v, x.current, x.v_base, x.a_base, x.r_load, x.energies) = saved;
-            }
-        };
+        let saved = Saved::of(self);
         out.fill(0.0);
         let (mut plus, mut minus) = ([0.0; CHUNK], [0.0; CHUNK]);
         for (&k, &s) in knowns.iter().zip(seed) {
@@ -1181,15 +1202,69 @@ impl BallScrewEhsa {
                 let n = chunk.len();
                 set(self, high);
                 self.get_reals(chunk, &mut plus[..n]);
-                restore(self);
+                saved.restore(self);
                 set(self, low);
                 self.get_reals(chunk, &mut minus[..n]);
-                restore(self);
+                saved.restore(self);
                 for (o, (p, m)) in out[start * CHUNK..].iter_mut().zip(plus.iter().zip(&minus)).take(n) {
                     *o += s * (p - m) / (high - low);
                 }
             }
         }
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: the paper's model's exact rates; with
+    /// the extensions on, the current regime's by a central difference
+    /// along the motion.
+    fn any_output_derivative(&mut self, var: &Row<Self>, order: usize) -> f64 {
+        if self.extended.is_none() {
+            return self.output_derivative(var, order);
+        }
+        self.rate_along_the_motion(var)
+    }
+
+    /// The time, the state (by its rates in the regime, the energies by
+    /// their powers) and the inputs (by their rates) moved together by
+    /// +-1e-5 / w seconds, the output read at both, the state put back bit
+    /// for bit. The state enters a regime's outputs as a polynomial of
+    /// degree at most 2, which the difference takes exactly; the time
+    /// enters through the sine, whose truncation `(w dt)^2 / 6` is 2e-11.
+    fn rate_along_the_motion(&mut self, var: &Row<Self>) -> f64 {
+        let Some(x) = self.extended.as_deref() else {
+            return 0.0;
+        };
+        let rates = x.rates();
+        let w = self.harvester.params().excitation_pulsation().max(1.0);
+        let dt = 1e-5 / w;
+        let saved = Saved::of(self);
+        let y_rate = self.harvester.input_rates.get(Input::YBase)[0];
+        let at = |m: &mut Self, dt: f64| {
+            saved.restore(m);
+            let h = &mut m.harvester;
+            let x = m.extended.as_deref_mut().expect("extended");
+            x.time += dt;
+            x.z += dt * rates.velocity;
+            x.v += dt * rates.acceleration;
+            x.current += dt * rates.current;
+            x.v_base += dt * rates.base_velocity;
+            x.a_base[0] += dt * rates.base_acceleration;
+            let e = &mut x.energies;
+            e.e_in += dt * rates.input;
+            e.e_load += dt * rates.load;
+            e.e_int += dt * rates.internal;
+            e.e_friction += dt * rates.friction;
+            e.e_stop += dt * rates.stop;
+            e.e_diode += dt * rates.diode;
+            e.e_bat += dt * rates.bat;
+            h.time = x.time;
+            (h.z, h.v, h.e_load, h.e_int) = (x.z, x.v, e.e_load, e.e_int);
+            (h.inputs.v_base, h.inputs.a_base) = (x.v_base, x.a_base[0]);
+            h.inputs.y_base += dt * y_rate;
+            var.value(m)
+        };
+        let (plus, minus) = (at(self, dt), at(self, -dt));
+        saved.restore(self);
+        (plus - minus) / (2.0 * dt)
     }
 
     fn directional_derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64], out: &mut [f64]) {
@@ -1330,18 +1405,6 @@ impl Model for BallScrewEhsa {
         Ok(())
     }
 
-    fn derivatives_refused(&self) -> Option<&'static str> {
-        (self.extended.is_some() || !self.ext.is_off()).then_some(())
-            .map(|_| {
-            "output derivatives are those of the paper's linear model and are not given with the extensions on (not implemented yet)"
-        })
-    }
-
-    /// With the extensions on, by central differences in the regime.
-    fn directional_derivatives_refused(&self) -> Option<&'static str> {
-        None
-    }
-
     fn check_state(&self) -> Result<(), String> {
         let h = &self.harvester;
         // A step clears the input derivatives and leaves the start time: the
@@ -1391,7 +1454,7 @@ impl Model for BallScrewEhsa {
     });
     const OUTPUT_DERIVATIVES: Option<OutputDerivatives<Self>> = Some(OutputDerivatives {
         max_order: 1,
-        get: Self::output_derivative,
+        get: Self::any_output_derivative,
     });
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> = Some(Self::any_directional_derivative);
     /// Every extension on, at values that switch regimes many times a
@@ -1505,7 +1568,8 @@ an event the regime switches (a stuck rod's velocity is set to 0). With extensio
 <code>fmi2GetDirectionalDerivative</code> gives the current regime's derivatives by central
 differences (exact but for rounding in the states and the continuous inputs, in which a
 regime's outputs are at most quadratic; about 1e-10 relative in <code>R_load</code>), and
-output derivatives are not given.</p>
+<code>fmi2GetRealOutputDerivatives</code> its rates by a central difference along the
+motion.</p>
 <h3>Using it</h3>
 <p>With the start values this is the paper's headline case (hard spring, 24 kg, 10 mm at 6.81 Hz,
 490 &Omega;). Set <code>A = 0</code> and drive <code>y_base</code>, <code>v_base</code>,

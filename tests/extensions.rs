@@ -377,16 +377,18 @@ fn extended_steps_beyond_the_piece_budget_are_discarded_unchanged() {
     );
 }
 
-/// With the extensions on, directional derivatives are the current regime's:
-/// with viscous friction only, sliding, `a = (-m y'' - k z - (c_eq + c_v) v) /
-/// m_eq`, so `d a / d a_base = -m / m_eq` and `d F_base / d a_base = -m (1 -
-/// m / m_eq)`; reading them changes nothing. Output derivatives are refused.
+/// With the extensions on, directional and output derivatives are the
+/// current regime's. With viscous friction only, sliding,
+/// `a = (-m y'' - k z - (c_eq + c_v) v) / m_eq`, so
+/// `d a / d a_base = -m / m_eq`, `d F_base / d a_base = -m (1 - m / m_eq)`
+/// and `a' = (m A w^3 cos(w t) - k v - (c_eq + c_v) a) / m_eq`; reading
+/// them changes nothing.
 #[test]
-fn directional_derivatives_with_extensions_on_are_the_regimes() {
+fn derivatives_with_extensions_on_are_the_regimes() {
     let fmu = extended(&[("c_v", 10.0)], &[]);
     fmu.run(10, 1e-3);
     let before: Vec<u64> = fmu.get_all().iter().map(|x| x.to_bits()).collect();
-    let (m, m_eq) = (fmu.get("m"), fmu.get("m_eq"));
+    let (m, m_eq, k, c_eq) = (fmu.get("m"), fmu.get("m_eq"), fmu.get("k"), fmu.get("c_eq"));
     let unknowns = [vr("a"), vr("F_base")];
     let mut d = [0.0; 2];
     let a_base = vr("a_base");
@@ -398,17 +400,23 @@ fn directional_derivatives_with_extensions_on_are_the_regimes() {
     for (got, want) in d.iter().zip(expected) {
         assert!((got - want).abs() <= 1e-9 * want.abs(), "{d:?} vs {expected:?}");
     }
+    // Along the motion: z' = v, v' = a, and a' in closed form.
+    let names = ["z", "v", "a"];
+    let vrs = names.map(vr);
+    let mut rates = [0.0; 3];
+    let status =
+        unsafe { fmi2GetRealOutputDerivatives(fmu.c, vrs.as_ptr(), 3, [1, 1, 1].as_ptr(), rates.as_mut_ptr()) };
+    assert_eq!(status, OK, "{:?}", fmu.log.messages());
+    let (v, a) = (fmu.get("v"), fmu.get("a"));
+    let (amplitude, w) = (fmu.get("A"), 2.0 * std::f64::consts::PI * fmu.get("f"));
+    let jerk = (m * amplitude * w.powi(3) * (w * 0.01).cos() - k * v - (c_eq + 10.0) * a) / m_eq;
+    // The sine's truncation over the +-1e-5 / w move, (1e-5)^2 / 6, and
+    // the rounding of the values over it: 1e-9 relative.
+    for (name, (got, want)) in names.iter().zip(rates.iter().zip([v, a, jerk])) {
+        assert!((got - want).abs() <= 1e-9 * want.abs(), "{name}': {got} vs {want}");
+    }
     let after: Vec<u64> = fmu.get_all().iter().map(|x| x.to_bits()).collect();
-    assert_eq!(before, after, "a directional derivative moved the state");
-    let a = vr("a");
-    let mut rate = 0.0;
-    let status = unsafe { fmi2GetRealOutputDerivatives(fmu.c, &a, 1, &1, &mut rate) };
-    assert_eq!(status, ERROR);
-    assert!(
-        fmu.log.last().contains("not given with the extensions on"),
-        "{}",
-        fmu.log.last()
-    );
+    assert_eq!(before, after, "a derivative moved the state");
 }
 
 #[test]

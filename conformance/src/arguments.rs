@@ -1211,17 +1211,24 @@ pub fn capabilities_match_the_calls<T: Target>() {
         }
     }
 
-    // Output derivatives: every order claimed, of every output, finite.
+    // Output derivatives: every order claimed, of every output, finite, in
+    // every configuration; reading them changes nothing.
     if has.max_output_derivative_order > 0 {
-        let fmu = Fmu::<T>::ready(&[]);
-        fmu.run(10, 1e-3);
-        for &vr in &roles.outputs {
-            for order in 1..=has.max_output_derivative_order as i32 {
-                let mut x = f64::NAN;
-                let status = unsafe { (api.fmi2GetRealOutputDerivatives)(fmu.c, &vr, 1, &order, &mut x) };
-                assert_eq!(status, OK, "{} order {order}: {:?}", name::<T>(vr), fmu.log.messages());
-                assert!(x.is_finite(), "{} order {order}: {x}", name::<T>(vr));
+        for config in crate::configurations::every::<T>() {
+            let fmu = Fmu::<T>::ready_in(config);
+            fmu.run(10, 1e-3);
+            let before: Vec<u64> = fmu.get_all().iter().map(|x| x.to_bits()).collect();
+            for &vr in &roles.outputs {
+                for order in 1..=has.max_output_derivative_order as i32 {
+                    let mut x = f64::NAN;
+                    let status = unsafe { (api.fmi2GetRealOutputDerivatives)(fmu.c, &vr, 1, &order, &mut x) };
+                    let what = format!("{}: {} order {order}", config.name, name::<T>(vr));
+                    assert_eq!(status, OK, "{what}: {:?}", fmu.log.messages());
+                    assert!(x.is_finite(), "{what}: {x}");
+                }
             }
+            let after: Vec<u64> = fmu.get_all().iter().map(|x| x.to_bits()).collect();
+            assert_eq!(before, after, "{}: output derivatives moved the state", config.name);
         }
     } else {
         for &vr in &roles.outputs {

@@ -999,7 +999,7 @@ impl<M: Model> Instance<M> {
             if order < 1 || order as usize > max {
                 return Err(format!("order {order} for {} is not in 1..={max}", var.name));
             }
-            *value = (derivatives.get)(&self.model, var, order as usize);
+            *value = (derivatives.get)(&mut self.model, var, order as usize);
             if !value.is_finite() {
                 return Err(not_finite(&format!("d {}/dt", var.name), *value));
             }

@@ -80,7 +80,9 @@ pub struct InputDerivatives<M: Model> {
 /// Answering `fmi2GetRealOutputDerivatives` (`maxOutputDerivativeOrder`).
 pub struct OutputDerivatives<M: Model> {
     pub max_order: usize,
-    pub get: fn(&M, &Row<M>, usize) -> f64,
+    /// The model is lent mutably so that it may evaluate itself along its
+    /// motion, in place; it must leave itself as it was, bit for bit.
+    pub get: fn(&mut M, &Row<M>, usize) -> f64,
 }
 
 /// `fmi2GetDirectionalDerivative` (`providesDirectionalDerivative`):

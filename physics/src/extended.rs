@@ -238,6 +238,10 @@ pub struct Rates {
     pub acceleration: f64,
     /// Of the coil current (0 without an inductance).
     pub current: f64,
+    /// Of the external base velocity (the external acceleration) and of the
+    /// external acceleration (its rate over the step).
+    pub base_velocity: f64,
+    pub base_acceleration: f64,
     /// `-F_base y'`, the base's power.
     pub input: f64,
     pub load: f64,
@@ -980,6 +984,8 @@ impl ExtendedHarvester {
             velocity: rate[Z],
             acceleration: rate[V],
             current: rate[I],
+            base_velocity: rate[YV],
+            base_acceleration: rate[A],
             input: c.m * body_acceleration * dot(Self::base_velocity(&c)),
             load,
             internal: if conducting { self.params.r_int * i2 } else { 0.0 },

@@ -477,7 +477,7 @@ impl Model for BallScrewStrut {
     });
     const OUTPUT_DERIVATIVES: Option<OutputDerivatives<Self>> = Some(OutputDerivatives {
         max_order: 1,
-        get: Self::output_derivative,
+        get: |m, var, order| m.output_derivative(var, order),
     });
 }
 

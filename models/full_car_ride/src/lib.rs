@@ -1428,7 +1428,7 @@ impl Model for FullCarRide {
     });
     const OUTPUT_DERIVATIVES: Option<OutputDerivatives<Self>> = Some(OutputDerivatives {
         max_order: 1,
-        get: Self::output_derivative,
+        get: |m, var, order| m.output_derivative(var, order),
     });
     const DIRECTIONAL_DERIVATIVE: Option<DirectionalDerivative<Self>> =
         Some(|m, unknowns, knowns, seed, out| m.directional_derivative(unknowns, knowns, seed, out));
