@@ -121,7 +121,9 @@ fn main() {
             },
         ),
     ];
-    for (name, ext) in cases {
+    // An argument runs the cases whose names contain it only (for a profiler).
+    let only = std::env::args().nth(1).unwrap_or_default();
+    for (name, ext) in cases.into_iter().filter(|(name, _)| name.contains(only.as_str())) {
         let mut switches = 0;
         let (best, median) = time(|| {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, r_load, 0.0);

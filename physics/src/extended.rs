@@ -341,11 +341,31 @@ const CACHE_CAPACITY: usize = 64;
 /// The recurring pieces, replaced round-robin once full. Its storage is
 /// taken once, at the first piece (or the first copy into it), for the full
 /// capacity: a step, or an FMU state taken or restored in place, allocates
-/// nothing after that.
+/// nothing after that. Everything in it is a function of its key (and of the
+/// parameters, fixed over a run) alone, so that a fresh instance rebuilds
+/// the very same bits.
 #[derive(Debug, Default)]
 struct PieceCache {
-    entries: Vec<(Key, Piece)>,
+    /// The keys apart from the pieces, so that a search reads 64 keys and
+    /// not 64 pieces of 4 kB.
+    keys: Vec<Key>,
+    pieces: Vec<Piece>,
     next: usize,
+    /// The slot found last: from step to step, the same piece recurs.
+    last: usize,
+    /// The regime stepped last with what depends on it alone.
+    regime: Option<RegimeData>,
+}
+
+/// What a step needs of its regime, built once per visit of the regime
+/// rather than once per piece.
+#[derive(Clone, Copy, Debug)]
+struct RegimeData {
+    regime: Regime,
+    r_load: u64,
+    matrix: Mat,
+    exits: Exits,
+    scan: f64,
 }
 
 impl Clone for PieceCache {
@@ -357,41 +377,60 @@ impl Clone for PieceCache {
 
     /// Copies the filled slots only, into storage of the full capacity.
     fn clone_from(&mut self, source: &Self) {
-        if source.entries.is_empty() {
-            self.entries.clear();
+        if source.keys.is_empty() {
+            self.keys.clear();
+            self.pieces.clear();
         } else {
             self.reserve();
-            self.entries.clone_from(&source.entries);
+            self.keys.clone_from(&source.keys);
+            self.pieces.clone_from(&source.pieces);
         }
         self.next = source.next;
+        self.last = source.last;
+        self.regime = source.regime;
     }
 }
 
 impl PieceCache {
     fn reserve(&mut self) {
-        self.entries
-            .reserve_exact(CACHE_CAPACITY.saturating_sub(self.entries.len()));
+        self.keys.reserve_exact(CACHE_CAPACITY.saturating_sub(self.keys.len()));
+        self.pieces
+            .reserve_exact(CACHE_CAPACITY.saturating_sub(self.pieces.len()));
     }
 
-    fn find(&self, key: &Key) -> Option<usize> {
-        self.entries.iter().position(|(k, _)| k == key)
+    fn find(&mut self, key: &Key) -> Option<usize> {
+        if self.keys.get(self.last) == Some(key) {
+            return Some(self.last);
+        }
+        let slot = self.keys.iter().position(|k| k == key)?;
+        self.last = slot;
+        Some(slot)
     }
 
     /// The slot `piece` is stored in under `key`.
     fn insert(&mut self, key: Key, piece: Piece) -> usize {
-        if self.entries.len() < CACHE_CAPACITY {
+        let slot = if self.keys.len() < CACHE_CAPACITY {
             self.reserve();
-            self.entries.push((key, piece));
-            return self.entries.len() - 1;
-        }
-        let slot = self.next;
-        self.entries[slot] = (key, piece);
-        self.next = (slot + 1) % CACHE_CAPACITY;
+            self.keys.push(key);
+            self.pieces.push(piece);
+            self.keys.len() - 1
+        } else {
+            let slot = self.next;
+            (self.keys[slot], self.pieces[slot]) = (key, piece);
+            self.next = (slot + 1) % CACHE_CAPACITY;
+            slot
+        };
+        self.last = slot;
         slot
     }
 
     fn piece(&self, slot: usize) -> &Piece {
-        &self.entries[slot].1
+        &self.pieces[slot]
+    }
+
+    /// The data of the regime last made by [`ExtendedHarvester::regime_data`].
+    fn regime(&self) -> &RegimeData {
+        self.regime.as_ref().expect("the regime's data made first")
     }
 }
 
@@ -521,7 +560,11 @@ impl ExtendedHarvester {
     }
 
     fn xi(&self) -> Vec10 {
-        let (s, c) = (self.coefficients().w * self.time).sin_cos();
+        self.xi_with(&self.coefficients())
+    }
+
+    fn xi_with(&self, c: &Coefficients) -> Vec10 {
+        let (s, c) = (c.w * self.time).sin_cos();
         let [a, a1, a2] = self.a_base;
         Vec10::from_column_slice(&[self.z, self.v, self.current, self.v_base, s, c, 1.0, a, a1, a2])
     }
@@ -943,23 +986,30 @@ impl ExtendedHarvester {
         (phi_t.transpose(), integrals)
     }
 
-    /// The cache slot of the piece of `regime` of length `tau`, made if new.
-    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64) -> usize {
+    /// The cache slot of the piece of the cached regime's data (`regime`) of
+    /// length `tau`, made if new.
+    fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64) -> usize {
         let key = (regime, tau.to_bits(), self.r_load.to_bits());
         if let Some(slot) = self.cache.find(&key) {
             return slot;
         }
+        self.new_piece(c, regime, tau, key)
+    }
+
+    // Out of line: a step that finds its piece keeps a small frame.
+    #[cold]
+    #[inline(never)]
+    fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key) -> usize {
+        let m = self.cache.regime().matrix;
         let [q_v, q_i, q_in, q_vi] = self.forms(c, regime);
-        let (phi, g_v) = van_loan(m, &q_v, tau);
-        let g_i = if c.l_coil > 0.0 {
-            van_loan(m, &q_i, tau).1
-        } else {
-            Mat::zeros()
-        };
-        let (_, g_in) = van_loan(m, &q_in, tau);
+        let gram = |q: &Mat| van_loan(&m, q, tau).1;
+        let phi = van_loan(&m, &q_v, tau).0;
+        let g_v = gram(&q_v);
+        let g_i = if c.l_coil > 0.0 { gram(&q_i) } else { Mat::zeros() };
+        let g_in = gram(&q_in);
         // The transmission's loss takes `integral v I` of the current state.
         let g_vi = if c.l_coil > 0.0 && c.power_flow {
-            van_loan(m, &q_vi, tau).1
+            gram(&q_vi)
         } else {
             Mat::zeros()
         };
@@ -975,48 +1025,57 @@ impl ExtendedHarvester {
         )
     }
 
+    /// Makes the cache's regime data `regime`'s, unless it is already.
+    fn regime_data(&mut self, c: &Coefficients, regime: Regime) {
+        let r_load = self.r_load.to_bits();
+        if matches!(&self.cache.regime, Some(d) if d.regime == regime && d.r_load == r_load) {
+            return;
+        }
+        let matrix = self.matrix(c, regime);
+        let mut exits = Exits::new();
+        self.exit_rows(c, regime, &mut exits);
+        self.cache.regime = Some(RegimeData {
+            regime,
+            r_load,
+            matrix,
+            exits,
+            scan: scan_length(&matrix),
+        });
+    }
+
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
     /// along its polynomial, the base velocity with it.
     pub fn step(&mut self, h: f64) {
         let c = self.coefficients();
-        let mut xi = self.xi();
-        let mut rows = Exits::new();
+        let mut xi = self.xi_with(&c);
         let mut remaining = h;
         let mut switched = false;
         // Bounded by the pieces of a step: a scan length or a switch each.
         for _ in 0..1_000_000 {
             let regime = self.regime;
-            let m = self.matrix(&c, regime);
-            self.exit_rows(&c, regime, &mut rows);
-            let scan = scan_length(&m);
+            self.regime_data(&c, regime);
+            let scan = self.cache.regime().scan;
             let length = remaining.min(scan);
             // Before a switch the lengths recur step after step; after one,
             // not: the rest of such a step is taken with its moments.
             let (end, integrals) = if length == scan || !switched {
-                let slot = self.piece(&c, &m, regime, length);
-                let piece = self.cache.piece(slot);
-                let quadratic = |g: &Mat| (g * xi).dot(&xi);
-                // integral v I only where it is made (power flow with a coil).
-                let vi = if c.power_flow && c.l_coil > 0.0 {
-                    quadratic(&piece.g_vi)
-                } else {
-                    0.0
-                };
-                let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in), vi];
-                (piece.phi * xi, integrals)
+                let slot = self.piece(&c, regime, length);
+                apply(self.cache.piece(slot), &c, &xi)
             } else {
+                let m = self.cache.regime().matrix;
                 let (phi, integrals) = self.integrals(&c, &m, regime, &xi, length);
                 (phi * xi, integrals)
             };
-            let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
+            let outside = |x: &Vec10| self.cache.regime().exits.iter().any(|(_, g)| row_dot(g, x) > 0.0);
             if !outside(&end) {
                 self.accumulate(&c, &xi, &end, length, integrals);
                 xi = end;
                 remaining -= length;
             } else {
+                let RegimeData { matrix: m, exits, .. } = *self.cache.regime();
                 // Each exit that holds at the end crossed once in the piece
                 // (the scan's premise): the earliest crossing is the switch.
-                let (exit, hi, at_hi) = rows
+                let (exit, hi, at_hi) = exits
                     .iter()
                     .filter(|(_, g)| (g * end)[0] > 0.0)
                     .map(|&(exit, g)| {
@@ -1137,6 +1196,50 @@ impl ExtendedHarvester {
         let e = &self.energies;
         e.e_load + e.e_int + e.e_friction + e.e_stop + e.e_diode + e.e_bat + self.stored_energy() - stored_at_start
     }
+}
+
+/// The end state and the integrals (as [`ExtendedHarvester::integrals`]) of
+/// a cached piece from `xi`: `phi xi` and the Gram matrices' products
+/// together, column by column, skipping the state's zero entries (the
+/// current without a coil, the external input when there is none), and
+/// those of the Gram matrices that are zero (no coil, or no power flow).
+/// Every piece is applied here, cached or rebuilt alike: the same bits.
+fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
+    let coil = c.l_coil > 0.0;
+    let vi = coil && c.power_flow;
+    // Plain arrays: nalgebra's iterators cost more than the arithmetic here.
+    let x = &xi.data.0[0];
+    let mut y = [[0.0; N]; 5];
+    let axpy = |y: &mut [f64; N], column: &[f64; N], x: f64| {
+        for i in 0..N {
+            y[i] += column[i] * x;
+        }
+    };
+    for j in 0..N {
+        if x[j] == 0.0 {
+            continue;
+        }
+        axpy(&mut y[0], &piece.phi.data.0[j], x[j]);
+        axpy(&mut y[1], &piece.g_v.data.0[j], x[j]);
+        axpy(&mut y[2], &piece.g_in.data.0[j], x[j]);
+        if coil {
+            axpy(&mut y[3], &piece.g_i.data.0[j], x[j]);
+        }
+        if vi {
+            axpy(&mut y[4], &piece.g_vi.data.0[j], x[j]);
+        }
+    }
+    let dot = |y: &[f64; N]| (0..N).map(|i| y[i] * x[i]).sum::<f64>();
+    let i2 = if coil { dot(&y[3]) } else { 0.0 };
+    let vi = if vi { dot(&y[4]) } else { 0.0 };
+    (Vec10::from(y[0]), [dot(&y[1]), i2, dot(&y[2]), vi])
+}
+
+/// `g . x` on plain arrays (nalgebra's product of a row and a column goes
+/// through its general matrix product).
+fn row_dot(g: &Row, x: &Vec10) -> f64 {
+    let (g, x) = (&g.data.0, &x.data.0[0]);
+    (0..N).map(|i| g[i][0] * x[i]).sum()
 }
 
 /// `(a^T b + b^T a) / 2`.
