@@ -364,8 +364,15 @@ struct RegimeData {
     regime: Regime,
     r_load: u64,
     matrix: Mat,
+    sparse: Sparse,
+    /// [`balanced_norm`] of the matrix.
+    norm: f64,
     exits: Exits,
     scan: f64,
+    /// The body's acceleration and the base's velocity as rows: the base's
+    /// power is `m` times their product.
+    body_acc: Row,
+    base_vel: Row,
 }
 
 impl Clone for PieceCache {
@@ -1038,9 +1045,52 @@ impl ExtendedHarvester {
             regime,
             r_load,
             matrix,
+            sparse: Sparse::new(&matrix),
+            norm: balanced_norm(&matrix),
             exits,
             scan: scan_length(&matrix),
+            body_acc: self.acceleration(c, regime) + Self::base_acceleration(c),
+            base_vel: Self::base_velocity(c),
         });
+    }
+
+    /// The piece of the cached regime by exponentials, for regimes too stiff
+    /// for [`march`]: Van Loan's moments, and Newton's method on `exp(M t)`
+    /// for a switch; `known`, a cached piece's end state and integrals.
+    fn exponential_piece(
+        &self,
+        c: &Coefficients,
+        xi: &Vec10,
+        length: f64,
+        known: Option<(Vec10, [f64; 4])>,
+    ) -> Outcome {
+        let d = self.cache.regime();
+        let (regime, m) = (d.regime, d.matrix);
+        let (end, integrals) = known.unwrap_or_else(|| {
+            let (phi, integrals) = self.integrals(c, &m, regime, xi, length);
+            (phi * xi, integrals)
+        });
+        // Each exit that holds at the end crossed once in the piece
+        // (the scan's premise): the earliest crossing is the switch.
+        let Some((exit, tau, at)) = d
+            .exits
+            .iter()
+            .filter(|(_, g)| row_dot(g, &end) > 0.0)
+            .map(|&(exit, g)| {
+                let (tau, x) = locate(&m, xi, &g, length, &end);
+                (exit, tau, x)
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+        else {
+            return Outcome::Through { end, integrals };
+        };
+        let (_, integrals) = self.integrals(c, &m, regime, xi, tau);
+        Outcome::Exit {
+            exit,
+            tau,
+            at,
+            integrals,
+        }
     }
 
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
@@ -1057,46 +1107,47 @@ impl ExtendedHarvester {
             let scan = self.cache.regime().scan;
             let length = remaining.min(scan);
             // Before a switch the lengths recur step after step; after one,
-            // not: the rest of such a step is taken with its moments.
-            let (end, integrals) = if length == scan || !switched {
+            // not: the rest of such a step is expanded afresh. A switch is
+            // located on the piece's Taylor expansion.
+            let d = self.cache.regime();
+            let outcome = if length == scan || !switched {
                 let slot = self.piece(&c, regime, length);
-                apply(self.cache.piece(slot), &c, &xi)
+                let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
+                let d = self.cache.regime();
+                if !d.exits.iter().any(|(_, g)| row_dot(g, &end) > 0.0) {
+                    Outcome::Through { end, integrals }
+                } else {
+                    march(d, &c, &xi, length, Some(&end))
+                        .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals))))
+                }
             } else {
-                let m = self.cache.regime().matrix;
-                let (phi, integrals) = self.integrals(&c, &m, regime, &xi, length);
-                (phi * xi, integrals)
+                march(d, &c, &xi, length, None).unwrap_or_else(|| self.exponential_piece(&c, &xi, length, None))
             };
-            let outside = |x: &Vec10| self.cache.regime().exits.iter().any(|(_, g)| row_dot(g, x) > 0.0);
-            if !outside(&end) {
-                self.accumulate(&c, &xi, &end, length, integrals);
-                xi = end;
-                remaining -= length;
-            } else {
-                let RegimeData { matrix: m, exits, .. } = *self.cache.regime();
-                // Each exit that holds at the end crossed once in the piece
-                // (the scan's premise): the earliest crossing is the switch.
-                let (exit, hi, at_hi) = exits
-                    .iter()
-                    .filter(|(_, g)| (g * end)[0] > 0.0)
-                    .map(|&(exit, g)| {
-                        let (tau, x) = locate(&m, &xi, &g, length, &end);
-                        (exit, tau, x)
-                    })
-                    .min_by(|a, b| a.1.total_cmp(&b.1))
-                    .expect("an exit crossed");
-                let (_, integrals) = self.integrals(&c, &m, regime, &xi, hi);
-                self.accumulate(&c, &xi, &at_hi, hi, integrals);
-                xi = at_hi;
-                remaining -= hi;
-                self.regime = self.switch(&c, exit, &xi);
-                if self.regime.slide == 0 {
-                    xi[V] = 0.0;
+            match outcome {
+                Outcome::Through { end, integrals } => {
+                    self.accumulate(&c, &xi, &end, length, integrals);
+                    xi = end;
+                    remaining -= length;
                 }
-                if self.regime.conduct == 0 {
-                    xi[I] = 0.0;
+                Outcome::Exit {
+                    exit,
+                    tau,
+                    at,
+                    integrals,
+                } => {
+                    self.accumulate(&c, &xi, &at, tau, integrals);
+                    xi = at;
+                    remaining -= tau;
+                    self.regime = self.switch(&c, exit, &xi);
+                    if self.regime.slide == 0 {
+                        xi[V] = 0.0;
+                    }
+                    if self.regime.conduct == 0 {
+                        xi[I] = 0.0;
+                    }
+                    self.switches += 1;
+                    switched = true;
                 }
-                self.switches += 1;
-                switched = true;
             }
             if remaining <= 1e-15 * h {
                 break;
@@ -1215,18 +1266,18 @@ fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
             y[i] += column[i] * x;
         }
     };
-    for j in 0..N {
-        if x[j] == 0.0 {
+    for (j, &xj) in x.iter().enumerate() {
+        if xj == 0.0 {
             continue;
         }
-        axpy(&mut y[0], &piece.phi.data.0[j], x[j]);
-        axpy(&mut y[1], &piece.g_v.data.0[j], x[j]);
-        axpy(&mut y[2], &piece.g_in.data.0[j], x[j]);
+        axpy(&mut y[0], &piece.phi.data.0[j], xj);
+        axpy(&mut y[1], &piece.g_v.data.0[j], xj);
+        axpy(&mut y[2], &piece.g_in.data.0[j], xj);
         if coil {
-            axpy(&mut y[3], &piece.g_i.data.0[j], x[j]);
+            axpy(&mut y[3], &piece.g_i.data.0[j], xj);
         }
         if vi {
-            axpy(&mut y[4], &piece.g_vi.data.0[j], x[j]);
+            axpy(&mut y[4], &piece.g_vi.data.0[j], xj);
         }
     }
     let dot = |y: &[f64; N]| (0..N).map(|i| y[i] * x[i]).sum::<f64>();
@@ -1297,6 +1348,303 @@ fn locate(m: &Mat, xi: &Vec10, g: &Row, length: f64, end: &Vec10) -> (f64, Vec10
         }
     }
     (hi, at_hi)
+}
+
+/// Truncation of a Taylor expansion, relative to the state in the balanced
+/// norm: below the rounding of the exponential it replaces.
+const TAYLOR_TOLERANCE: f64 = 1e-17;
+/// Longest sub-interval of an expansion, as `|B| h` (`B` the balanced
+/// matrix): then `MAX_TERMS` terms reach the tolerance (`e / 20! = 1.1e-18`).
+const TAYLOR_REACH: f64 = 1.0;
+const MAX_TERMS: usize = 20;
+/// Stiffer pieces (the coil's `R / L` into the resistor) than this many
+/// sub-intervals are left to the exponentials.
+const MAX_SUBINTERVALS: usize = 4;
+
+/// A regime's matrix as its nonzero entries, row by row (about 20 of 100).
+#[derive(Clone, Copy, Debug)]
+struct Sparse {
+    entries: [(u8, u8, f64); N * N],
+    len: usize,
+}
+
+impl Sparse {
+    fn new(m: &Mat) -> Self {
+        let mut s = Self {
+            entries: [(0, 0, 0.0); N * N],
+            len: 0,
+        };
+        for i in 0..N {
+            for j in 0..N {
+                if m[(i, j)] != 0.0 {
+                    s.entries[s.len] = (i as u8, j as u8, m[(i, j)]);
+                    s.len += 1;
+                }
+            }
+        }
+        s
+    }
+
+    /// `M x h / k`: the next term of a Taylor series from the last.
+    fn next_term(&self, x: &[f64; N], scale: f64) -> [f64; N] {
+        let mut y = [0.0; N];
+        for &(i, j, a) in &self.entries[..self.len] {
+            y[i as usize] += a * x[j as usize];
+        }
+        y.map(|yi| yi * scale)
+    }
+}
+
+/// The infinity norm of `D^-1 M D`, `D` the diagonal (of powers of 2) that
+/// balances rows against columns (Parlett and Reinsch): a bound of the rate
+/// at which the solution turns, in a norm that weighs each state by its own
+/// scale, for the Taylor expansion's remainder.
+fn balanced_norm(m: &Mat) -> f64 {
+    let mut d = [1.0f64; N];
+    for _ in 0..30 {
+        let mut changed = false;
+        for i in 0..N {
+            let (mut column, mut row) = (0.0, 0.0);
+            for j in (0..N).filter(|&j| j != i) {
+                column += m[(j, i)].abs() * d[i] / d[j];
+                row += m[(i, j)].abs() * d[j] / d[i];
+            }
+            if column == 0.0 || row == 0.0 || !(column + row).is_finite() {
+                continue;
+            }
+            let f = (0.5 * (row / column).log2()).round().exp2();
+            if column * f + row / f < 0.95 * (column + row) {
+                d[i] *= f;
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    (0..N)
+        .map(|i| (0..N).map(|j| m[(i, j)].abs() * d[j] / d[i]).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+/// The exact solution over a sub-interval of length `h` from `xi` as its
+/// Taylor polynomial in `theta = t / h`: `xi(theta h) = sum_k p_k theta^k`,
+/// `p_k = (M h)^k xi / k!`, to the terms whose remainder
+/// `(|B| h)^n / n! exp(|B| h)` is below [`TAYLOR_TOLERANCE`].
+struct Expansion {
+    p: [[f64; N]; MAX_TERMS],
+    len: usize,
+}
+
+impl Expansion {
+    fn new(m: &Sparse, norm: f64, xi: &Vec10, h: f64) -> Self {
+        let x = norm * h;
+        let bound = x.exp();
+        let mut e = Self {
+            p: [[0.0; N]; MAX_TERMS],
+            len: 1,
+        };
+        e.p[0] = xi.data.0[0];
+        // `x^n / n!` for the next `n`.
+        let mut remainder = x;
+        while e.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
+            e.p[e.len] = m.next_term(&e.p[e.len - 1], h / e.len as f64);
+            e.len += 1;
+            remainder *= x / e.len as f64;
+        }
+        e
+    }
+
+    /// The state at `theta`, by Horner's rule.
+    fn at(&self, theta: f64) -> Vec10 {
+        let mut x = self.p[self.len - 1];
+        for p in self.p[..self.len - 1].iter().rev() {
+            for i in 0..N {
+                x[i] = x[i] * theta + p[i];
+            }
+        }
+        Vec10::from(x)
+    }
+
+    /// The coefficients of `g . xi(theta h)`.
+    fn along(&self, g: &Row) -> [f64; MAX_TERMS] {
+        let mut c = [0.0; MAX_TERMS];
+        for (ck, p) in c.iter_mut().zip(&self.p[..self.len]) {
+            *ck = (0..N).map(|i| g[i] * p[i]).sum();
+        }
+        c
+    }
+
+    /// `integral_0^(theta h) (a . xi)(b . xi) dt` from the coefficients of
+    /// both: `h sum_jk a_j b_k theta^(j+k+1) / (j+k+1)`.
+    fn product_integral(&self, a: &[f64; MAX_TERMS], b: &[f64; MAX_TERMS], theta: f64, h: f64) -> f64 {
+        let n = self.len;
+        let mut conv = [0.0; 2 * MAX_TERMS];
+        for j in 0..n {
+            for k in 0..n {
+                conv[j + k] += a[j] * b[k];
+            }
+        }
+        let mut sum = 0.0;
+        for d in (0..2 * n - 1).rev() {
+            sum = sum * theta + conv[d] / (d + 1) as f64;
+        }
+        sum * theta * h
+    }
+
+    /// The integrals of [`ExtendedHarvester::integrals`] up to `theta`.
+    fn integrals(&self, d: &RegimeData, c: &Coefficients, theta: f64, h: f64) -> [f64; 4] {
+        let coil = c.l_coil > 0.0;
+        let component = |k: usize| {
+            let mut a = [0.0; MAX_TERMS];
+            for (ak, p) in a.iter_mut().zip(&self.p[..self.len]) {
+                *ak = p[k];
+            }
+            a
+        };
+        let v = component(V);
+        let i = if coil { component(I) } else { [0.0; MAX_TERMS] };
+        let v2 = self.product_integral(&v, &v, theta, h);
+        let i2 = if coil {
+            self.product_integral(&i, &i, theta, h)
+        } else {
+            0.0
+        };
+        let e_in = c.m * self.product_integral(&self.along(&d.body_acc), &self.along(&d.base_vel), theta, h);
+        let vi = if coil && c.power_flow {
+            self.product_integral(&v, &i, theta, h)
+        } else {
+            0.0
+        };
+        [v2, i2, e_in, vi]
+    }
+
+    /// Where `g . xi` crosses 0 upwards in `(0, 1]` (as [`locate`], in
+    /// `theta`, to `width`), given `g . at_one > 0` for the state `at_one`
+    /// at 1. Newton's method on the polynomial, each iterate judged on the
+    /// state itself, so that `g` is > 0 at the time returned.
+    fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10) {
+        let c = self.along(g);
+        let (g0, g1) = (c[0], row_dot(g, at_one));
+        let (mut lo, mut hi, mut at_hi) = (0.0, 1.0, *at_one);
+        let rate = |t: f64| {
+            let mut r = 0.0;
+            for k in (1..self.len).rev() {
+                r = r * t + k as f64 * c[k];
+            }
+            r
+        };
+        let mut t = ((-g0) / (g1 - g0)).clamp(0.0, 1.0);
+        for _ in 0..200 {
+            if hi - lo <= width {
+                break;
+            }
+            let x = self.at(t);
+            let gt = row_dot(g, &x);
+            if gt > 0.0 {
+                hi = t;
+                at_hi = x;
+            } else {
+                lo = t;
+            }
+            let next = t - gt / rate(t);
+            t = if (next - t).abs() < 0.5 * width {
+                if gt > 0.0 {
+                    (t - 0.9 * width).max(lo)
+                } else {
+                    (t + 0.9 * width).min(hi)
+                }
+            } else if next > lo && next < hi {
+                next
+            } else {
+                0.5 * (lo + hi)
+            };
+            if t <= lo || t >= hi {
+                t = 0.5 * (lo + hi);
+            }
+        }
+        (hi, at_hi)
+    }
+}
+
+/// How a piece ended: through to its length, or at an exit.
+enum Outcome {
+    Through {
+        end: Vec10,
+        integrals: [f64; 4],
+    },
+    Exit {
+        exit: Exit,
+        tau: f64,
+        at: Vec10,
+        integrals: [f64; 4],
+    },
+}
+
+/// The piece of length `length` from `xi` in `d`'s regime by Taylor
+/// expansions on equal sub-intervals, each exit watched at their ends; the
+/// earliest crossing in the first sub-interval with one is the switch. Given
+/// `end` (a cached piece's end state, outside the regime), the last
+/// sub-interval takes the exits that hold there as crossed. `None` when the
+/// regime is too stiff for a few sub-intervals.
+fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<&Vec10>) -> Option<Outcome> {
+    const WIDTH: f64 = 1e-13;
+    let count = (d.norm * length / TAYLOR_REACH).ceil().max(1.0);
+    // NaN (a non-finite state or matrix) too.
+    if count.is_nan() || count > MAX_SUBINTERVALS as f64 {
+        return None;
+    }
+    let count = count as usize;
+    let h = length / count as f64;
+    let mut x = *xi;
+    let mut total = [0.0; 4];
+    for j in 0..count {
+        let e = Expansion::new(&d.sparse, d.norm, &x, h);
+        let x_end = e.at(1.0);
+        let known = end.filter(|_| j + 1 == count);
+        let crossed = |g: &Row| row_dot(g, &x_end) > 0.0 || known.is_some_and(|end| row_dot(g, end) > 0.0);
+        let switch = d
+            .exits
+            .iter()
+            .filter(|(_, g)| crossed(g))
+            .map(|&(exit, g)| {
+                // The bracket's end where g holds: the expansion's, else the
+                // cached piece's.
+                let at_one = match known {
+                    Some(end) if row_dot(&g, &x_end) <= 0.0 => end,
+                    _ => &x_end,
+                };
+                let (theta, at) = e.locate(&g, WIDTH / h, at_one);
+                (exit, theta, at)
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((exit, theta, at)) = switch {
+            let part = e.integrals(d, c, theta, h);
+            for (t, p) in total.iter_mut().zip(part) {
+                *t += p;
+            }
+            let tau = if theta == 1.0 && j + 1 == count {
+                length
+            } else {
+                (j as f64 + theta) * h
+            };
+            return Some(Outcome::Exit {
+                exit,
+                tau,
+                at,
+                integrals: total,
+            });
+        }
+        let part = e.integrals(d, c, 1.0, h);
+        for (t, p) in total.iter_mut().zip(part) {
+            *t += p;
+        }
+        x = x_end;
+    }
+    Some(Outcome::Through {
+        end: x,
+        integrals: total,
+    })
 }
 
 fn exp(m: &Mat, h: f64) -> Mat {
