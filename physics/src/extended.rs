@@ -353,9 +353,16 @@ struct PieceCache {
     next: usize,
     /// The slot found last: from step to step, the same piece recurs.
     last: usize,
-    /// The regime stepped last with what depends on it alone.
-    regime: Option<RegimeData>,
+    /// The regimes visited last with what depends on each alone (a run
+    /// alternates between a few), replaced round-robin, and the one stepped
+    /// last.
+    regimes: Vec<RegimeData>,
+    next_regime: usize,
+    current: usize,
 }
+
+/// How many regimes' data are kept: the regimes a run goes through in turn.
+const REGIME_CAPACITY: usize = 16;
 
 /// What a step needs of its regime, built once per visit of the regime
 /// rather than once per piece.
@@ -384,17 +391,18 @@ impl Clone for PieceCache {
 
     /// Copies the filled slots only, into storage of the full capacity.
     fn clone_from(&mut self, source: &Self) {
-        if source.keys.is_empty() {
+        if source.keys.is_empty() && source.regimes.is_empty() {
             self.keys.clear();
             self.pieces.clear();
+            self.regimes.clear();
         } else {
             self.reserve();
             self.keys.clone_from(&source.keys);
             self.pieces.clone_from(&source.pieces);
+            self.regimes.clone_from(&source.regimes);
         }
-        self.next = source.next;
-        self.last = source.last;
-        self.regime = source.regime;
+        (self.next, self.last) = (source.next, source.last);
+        (self.next_regime, self.current) = (source.next_regime, source.current);
     }
 }
 
@@ -403,6 +411,8 @@ impl PieceCache {
         self.keys.reserve_exact(CACHE_CAPACITY.saturating_sub(self.keys.len()));
         self.pieces
             .reserve_exact(CACHE_CAPACITY.saturating_sub(self.pieces.len()));
+        self.regimes
+            .reserve_exact(REGIME_CAPACITY.saturating_sub(self.regimes.len()));
     }
 
     fn find(&mut self, key: &Key) -> Option<usize> {
@@ -437,7 +447,34 @@ impl PieceCache {
 
     /// The data of the regime last made by [`ExtendedHarvester::regime_data`].
     fn regime(&self) -> &RegimeData {
-        self.regime.as_ref().expect("the regime's data made first")
+        &self.regimes[self.current]
+    }
+
+    /// Makes `regime`'s data (for `r_load`) the current, if kept.
+    fn find_regime(&mut self, regime: Regime, r_load: u64) -> bool {
+        let found = |d: &RegimeData| d.regime == regime && d.r_load == r_load;
+        if self.regimes.get(self.current).is_some_and(found) {
+            return true;
+        }
+        match self.regimes.iter().position(found) {
+            Some(i) => {
+                self.current = i;
+                true
+            }
+            None => false,
+        }
+    }
+
+    fn insert_regime(&mut self, data: RegimeData) {
+        if self.regimes.len() < REGIME_CAPACITY {
+            self.reserve();
+            self.regimes.push(data);
+            self.current = self.regimes.len() - 1;
+        } else {
+            self.current = self.next_regime;
+            self.regimes[self.current] = data;
+            self.next_regime = (self.current + 1) % REGIME_CAPACITY;
+        }
     }
 }
 
@@ -1009,7 +1046,11 @@ impl ExtendedHarvester {
     fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key) -> usize {
         let m = self.cache.regime().matrix;
         let [q_v, q_i, q_in, q_vi] = self.forms(c, regime);
-        let gram = |q: &Mat| van_loan(&m, q, tau).1;
+        // Symmetric to the last bit: the form reads one triangle.
+        let gram = |q: &Mat| {
+            let g = van_loan(&m, q, tau).1;
+            (g + g.transpose()) * 0.5
+        };
         let phi = van_loan(&m, &q_v, tau).0;
         let g_v = gram(&q_v);
         let g_i = if c.l_coil > 0.0 { gram(&q_i) } else { Mat::zeros() };
@@ -1035,13 +1076,13 @@ impl ExtendedHarvester {
     /// Makes the cache's regime data `regime`'s, unless it is already.
     fn regime_data(&mut self, c: &Coefficients, regime: Regime) {
         let r_load = self.r_load.to_bits();
-        if matches!(&self.cache.regime, Some(d) if d.regime == regime && d.r_load == r_load) {
+        if self.cache.find_regime(regime, r_load) {
             return;
         }
         let matrix = self.matrix(c, regime);
         let mut exits = Exits::new();
         self.exit_rows(c, regime, &mut exits);
-        self.cache.regime = Some(RegimeData {
+        self.cache.insert_regime(RegimeData {
             regime,
             r_load,
             matrix,
@@ -1260,30 +1301,37 @@ fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
     let vi = coil && c.power_flow;
     // Plain arrays: nalgebra's iterators cost more than the arithmetic here.
     let x = &xi.data.0[0];
-    let mut y = [[0.0; N]; 5];
-    let axpy = |y: &mut [f64; N], column: &[f64; N], x: f64| {
-        for i in 0..N {
-            y[i] += column[i] * x;
-        }
-    };
+    let (mut nonzero, mut n) = ([0; N], 0);
     for (j, &xj) in x.iter().enumerate() {
-        if xj == 0.0 {
-            continue;
-        }
-        axpy(&mut y[0], &piece.phi.data.0[j], xj);
-        axpy(&mut y[1], &piece.g_v.data.0[j], xj);
-        axpy(&mut y[2], &piece.g_in.data.0[j], xj);
-        if coil {
-            axpy(&mut y[3], &piece.g_i.data.0[j], xj);
-        }
-        if vi {
-            axpy(&mut y[4], &piece.g_vi.data.0[j], xj);
+        if xj != 0.0 {
+            nonzero[n] = j;
+            n += 1;
         }
     }
-    let dot = |y: &[f64; N]| (0..N).map(|i| y[i] * x[i]).sum::<f64>();
-    let i2 = if coil { dot(&y[3]) } else { 0.0 };
-    let vi = if vi { dot(&y[4]) } else { 0.0 };
-    (Vec10::from(y[0]), [dot(&y[1]), i2, dot(&y[2]), vi])
+    let nonzero = &nonzero[..n];
+    let mut end = [0.0; N];
+    for &j in nonzero {
+        let column = &piece.phi.data.0[j];
+        for i in 0..N {
+            end[i] += column[i] * x[j];
+        }
+    }
+    // The symmetric form over the nonzero entries: each pair once.
+    let form = |g: &Mat| {
+        let g = &g.data.0;
+        let mut sum = 0.0;
+        for (a, &i) in nonzero.iter().enumerate() {
+            let mut off = 0.0;
+            for &j in &nonzero[a + 1..] {
+                off += g[j][i] * x[j];
+            }
+            sum += x[i] * (g[i][i] * x[i] + 2.0 * off);
+        }
+        sum
+    };
+    let i2 = if coil { form(&piece.g_i) } else { 0.0 };
+    let vi = if vi { form(&piece.g_vi) } else { 0.0 };
+    (Vec10::from(end), [form(&piece.g_v), i2, form(&piece.g_in), vi])
 }
 
 /// `g . x` on plain arrays (nalgebra's product of a row and a column goes
