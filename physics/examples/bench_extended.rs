@@ -77,6 +77,18 @@ fn main() {
             },
         ),
         (
+            // The realistic study's stops and battery
+            // (python/ehsa_fmu/study/realistic.py: BATTERY).
+            "study: stops, battery",
+            Extensions {
+                stroke_max: 0.05,
+                k_stop: 1e6,
+                c_stop: 2000.0,
+                load_type: 2,
+                ..off
+            },
+        ),
+        (
             "all together",
             Extensions {
                 f_c: 300.0,

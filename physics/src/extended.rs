@@ -362,7 +362,7 @@ struct PieceCache {
 }
 
 /// How many regimes' data are kept: the regimes a run goes through in turn.
-const REGIME_CAPACITY: usize = 16;
+const REGIME_CAPACITY: usize = 32;
 
 /// What a step needs of its regime, built once per visit of the regime
 /// rather than once per piece.
@@ -1405,6 +1405,16 @@ const TAYLOR_TOLERANCE: f64 = 1e-17;
 /// matrix): then `MAX_TERMS` terms reach the tolerance (`e / 20! = 1.1e-18`).
 const TAYLOR_REACH: f64 = 1.0;
 const MAX_TERMS: usize = 20;
+/// `1 / (d + 1)`: the series' factors without a division each.
+const RECIPROCALS: [f64; 2 * MAX_TERMS] = {
+    let mut r = [0.0; 2 * MAX_TERMS];
+    let mut d = 0;
+    while d < 2 * MAX_TERMS {
+        r[d] = 1.0 / (d + 1) as f64;
+        d += 1;
+    }
+    r
+};
 /// Stiffer pieces (the coil's `R / L` into the resistor) than this many
 /// sub-intervals are left to the exponentials.
 const MAX_SUBINTERVALS: usize = 4;
@@ -1496,7 +1506,7 @@ impl Expansion {
         // `x^n / n!` for the next `n`.
         let mut remainder = x;
         while e.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
-            e.p[e.len] = m.next_term(&e.p[e.len - 1], h / e.len as f64);
+            e.p[e.len] = m.next_term(&e.p[e.len - 1], h * RECIPROCALS[e.len - 1]);
             e.len += 1;
             remainder *= x / e.len as f64;
         }
@@ -1533,9 +1543,28 @@ impl Expansion {
                 conv[j + k] += a[j] * b[k];
             }
         }
+        Self::integrate(&conv[..2 * n - 1], theta, h)
+    }
+
+    /// As [`Expansion::product_integral`] with `b = a`: each pair once.
+    fn square_integral(&self, a: &[f64; MAX_TERMS], theta: f64, h: f64) -> f64 {
+        let n = self.len;
+        let mut conv = [0.0; 2 * MAX_TERMS];
+        for j in 0..n {
+            conv[2 * j] += a[j] * a[j];
+            let twice = 2.0 * a[j];
+            for k in j + 1..n {
+                conv[j + k] += twice * a[k];
+            }
+        }
+        Self::integrate(&conv[..2 * n - 1], theta, h)
+    }
+
+    /// `h sum_d conv_d theta^(d+1) / (d+1)`, by Horner's rule.
+    fn integrate(conv: &[f64], theta: f64, h: f64) -> f64 {
         let mut sum = 0.0;
-        for d in (0..2 * n - 1).rev() {
-            sum = sum * theta + conv[d] / (d + 1) as f64;
+        for (d, c) in conv.iter().enumerate().rev() {
+            sum = sum * theta + c * RECIPROCALS[d];
         }
         sum * theta * h
     }
@@ -1552,9 +1581,9 @@ impl Expansion {
         };
         let v = component(V);
         let i = if coil { component(I) } else { [0.0; MAX_TERMS] };
-        let v2 = self.product_integral(&v, &v, theta, h);
+        let v2 = self.square_integral(&v, theta, h);
         let i2 = if coil {
-            self.product_integral(&i, &i, theta, h)
+            self.square_integral(&i, theta, h)
         } else {
             0.0
         };
