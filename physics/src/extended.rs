@@ -610,7 +610,7 @@ impl ExtendedHarvester {
     fn xi_with(&self, c: &Coefficients) -> Vec10 {
         let (s, c) = (c.w * self.time).sin_cos();
         let [a, a1, a2] = self.a_base;
-        Vec10::from_column_slice(&[self.z, self.v, self.current, self.v_base, s, c, 1.0, a, a1, a2])
+        vector([self.z, self.v, self.current, self.v_base, s, c, 1.0, a, a1, a2])
     }
 
     /// The base acceleration `y''` as a row.
@@ -1301,37 +1301,39 @@ fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
     let vi = coil && c.power_flow;
     // Plain arrays: nalgebra's iterators cost more than the arithmetic here.
     let x = &xi.data.0[0];
-    let (mut nonzero, mut n) = ([0; N], 0);
-    for (j, &xj) in x.iter().enumerate() {
-        if xj != 0.0 {
-            nonzero[n] = j;
-            n += 1;
-        }
-    }
-    let nonzero = &nonzero[..n];
     let mut end = [0.0; N];
-    for &j in nonzero {
-        let column = &piece.phi.data.0[j];
-        for i in 0..N {
-            end[i] += column[i] * x[j];
+    for (column, &xj) in piece.phi.data.0.iter().zip(x) {
+        if xj != 0.0 {
+            for i in 0..N {
+                end[i] += column[i] * xj;
+            }
         }
     }
-    // The symmetric form over the nonzero entries: each pair once.
+    // The symmetric form, each pair once, the rows of the state's zero
+    // entries skipped (fixed bounds: no index checks).
     let form = |g: &Mat| {
         let g = &g.data.0;
         let mut sum = 0.0;
-        for (a, &i) in nonzero.iter().enumerate() {
-            let mut off = 0.0;
-            for &j in &nonzero[a + 1..] {
-                off += g[j][i] * x[j];
+        for i in 0..N {
+            if x[i] != 0.0 {
+                let mut off = 0.0;
+                for j in i + 1..N {
+                    off += g[i][j] * x[j];
+                }
+                sum += x[i] * (g[i][i] * x[i] + 2.0 * off);
             }
-            sum += x[i] * (g[i][i] * x[i] + 2.0 * off);
         }
         sum
     };
     let i2 = if coil { form(&piece.g_i) } else { 0.0 };
     let vi = if vi { form(&piece.g_vi) } else { 0.0 };
-    (Vec10::from(end), [form(&piece.g_v), i2, form(&piece.g_in), vi])
+    (vector(end), [form(&piece.g_v), i2, form(&piece.g_in), vi])
+}
+
+/// The state from its entries, in place (nalgebra's conversions copy
+/// through uninitialized storage).
+fn vector(x: [f64; N]) -> Vec10 {
+    Vec10::from_array_storage(nalgebra::ArrayStorage([x]))
 }
 
 /// `g . x` on plain arrays (nalgebra's product of a row and a column goes
@@ -1521,7 +1523,7 @@ impl Expansion {
                 x[i] = x[i] * theta + p[i];
             }
         }
-        Vec10::from(x)
+        vector(x)
     }
 
     /// The coefficients of `g . xi(theta h)`.
@@ -1582,11 +1584,7 @@ impl Expansion {
         let v = component(V);
         let i = if coil { component(I) } else { [0.0; MAX_TERMS] };
         let v2 = self.square_integral(&v, theta, h);
-        let i2 = if coil {
-            self.square_integral(&i, theta, h)
-        } else {
-            0.0
-        };
+        let i2 = if coil { self.square_integral(&i, theta, h) } else { 0.0 };
         let e_in = c.m * self.product_integral(&self.along(&d.body_acc), &self.along(&d.base_vel), theta, h);
         let vi = if coil && c.power_flow {
             self.product_integral(&v, &i, theta, h)
