@@ -1601,7 +1601,6 @@ impl Expansion {
     fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10) {
         let c = self.along(g);
         let (g0, g1) = (c[0], row_dot(g, at_one));
-        let (mut lo, mut hi, mut at_hi) = (0.0, 1.0, *at_one);
         let rate = |t: f64| {
             let mut r = 0.0;
             for k in (1..self.len).rev() {
@@ -1609,37 +1608,62 @@ impl Expansion {
             }
             r
         };
-        let mut t = ((-g0) / (g1 - g0)).clamp(0.0, 1.0);
-        for _ in 0..200 {
-            if hi - lo <= width {
-                break;
+        // On the scalar polynomial first (a tenth of the work), then checked
+        // on the state; should rounding make them disagree, on the state.
+        let scalar = |t: f64| {
+            let mut r = 0.0;
+            for k in (0..self.len).rev() {
+                r = r * t + c[k];
             }
-            let x = self.at(t);
-            let gt = row_dot(g, &x);
-            if gt > 0.0 {
-                hi = t;
-                at_hi = x;
-            } else {
-                lo = t;
-            }
-            let next = t - gt / rate(t);
-            t = if (next - t).abs() < 0.5 * width {
-                if gt > 0.0 {
-                    (t - 0.9 * width).max(lo)
-                } else {
-                    (t + 0.9 * width).min(hi)
-                }
-            } else if next > lo && next < hi {
-                next
-            } else {
-                0.5 * (lo + hi)
-            };
-            if t <= lo || t >= hi {
-                t = 0.5 * (lo + hi);
+            r
+        };
+        let hi = bracket(g0, g1, width, scalar, rate);
+        if hi < 1.0 {
+            let x = self.at(hi);
+            if row_dot(g, &x) > 0.0 {
+                return (hi, x);
             }
         }
-        (hi, at_hi)
+        let hi = bracket(g0, g1, width, |t| row_dot(g, &self.at(t)), rate);
+        let x = if hi < 1.0 { self.at(hi) } else { *at_one };
+        (hi, x)
     }
+}
+
+/// The end of a bracket of `width` in `(0, 1]` about the upward crossing of
+/// `value` (<= 0 at 0, `g0`, and > 0 at 1, `g1`), where `value` is > 0 (or
+/// 1): Newton's method with `rate`, kept inside the bracket by bisection,
+/// and once converged closed by probing just across the root.
+fn bracket(g0: f64, g1: f64, width: f64, mut value: impl FnMut(f64) -> f64, rate: impl Fn(f64) -> f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let mut t = ((-g0) / (g1 - g0)).clamp(0.0, 1.0);
+    for _ in 0..200 {
+        if hi - lo <= width {
+            break;
+        }
+        let gt = value(t);
+        if gt > 0.0 {
+            hi = t;
+        } else {
+            lo = t;
+        }
+        let next = t - gt / rate(t);
+        t = if (next - t).abs() < 0.5 * width {
+            if gt > 0.0 {
+                (t - 0.9 * width).max(lo)
+            } else {
+                (t + 0.9 * width).min(hi)
+            }
+        } else if next > lo && next < hi {
+            next
+        } else {
+            0.5 * (lo + hi)
+        };
+        if t <= lo || t >= hi {
+            t = 0.5 * (lo + hi);
+        }
+    }
+    hi
 }
 
 /// How a piece ended: through to its length, or at an exit.
