@@ -2391,4 +2391,98 @@ mod tests {
         let expected = 1.0 / (p.eta_g * p.eta_b) - 1.0;
         assert!((ratio - expected).abs() < 1e-10 * expected, "{ratio} vs {expected}");
     }
+    #[test]
+    fn taylor_pieces_agree_with_the_exponentials() {
+        // A piece from the state at each step's start, a step long (or a scan),
+        // two ways: the expansion (to 1e-17 of the state) and the exponentials
+        // (Van Loan, Newton on exp(M t)). Both exact: without a switch they
+        // differ by rounding (seen: 3e-15 of the state, 1.3e-11 of an
+        // integral, whose terms may cancel); at a switch by the 1e-13 s of
+        // its location times the rates (seen: 1e-11 of the state, 4e-9 of
+        // an integral).
+        let scale = |x: &Vec10| x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for ext in [
+            STICKY,
+            STOPS,
+            BATTERY,
+            COIL_BATTERY,
+            ALL,
+            POWER,
+            POWER_BATTERY,
+            POWER_ALL,
+        ] {
+            let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+            let (mut through, mut exits) = (0, 0);
+            for _ in 0..2000 {
+                let c = h.coefficients();
+                let xi = h.xi_with(&c);
+                h.regime_data(&c, h.regime);
+                let length = h.cache.regime().scan.min(1e-3);
+                let taylor = march(h.cache.regime(), &c, &xi, length, None).expect("not stiff");
+                let exact = h.exponential_piece(&c, &xi, length, None);
+                let s = scale(&xi);
+                // The integrals the energies take: I^2 with a coil, v I with
+                // power flow too.
+                let used = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+                let differ = |a: &[f64; 4], b: &[f64; 4]| {
+                    (0..4)
+                        .filter(|&k| used[k])
+                        .map(|k| (a[k] - b[k]).abs() / b[k].abs().max(1e-300))
+                        .fold(0.0, f64::max)
+                };
+                match (taylor, exact) {
+                    (Outcome::Through { end: a, integrals: ia }, Outcome::Through { end: b, integrals: ib }) => {
+                        assert!((a - b).amax() < 1e-13 * s, "{ext:?}: {a} vs {b}");
+                        assert!(differ(&ia, &ib) < 1e-9, "{ext:?}: {ia:?} vs {ib:?}");
+                        through += 1;
+                    }
+                    (
+                        Outcome::Exit {
+                            exit: ea,
+                            tau: ta,
+                            at: a,
+                            integrals: ia,
+                        },
+                        Outcome::Exit {
+                            exit: eb,
+                            tau: tb,
+                            at: b,
+                            integrals: ib,
+                        },
+                    ) => {
+                        // Behind the battery both torques may turn at once
+                        // (with z''): either exit leads to the same switch.
+                        let power = |e: Exit| matches!(e, Exit::Gear | Exit::Screw);
+                        let same = format!("{ea:?}") == format!("{eb:?}") || (power(ea) && power(eb));
+                        assert!(same, "{ext:?}: {ea:?} vs {eb:?}");
+                        assert!((ta - tb).abs() <= 2e-13, "{ext:?}: {ta} vs {tb}");
+                        assert!((a - b).amax() < 1e-9 * s, "{ext:?}: {a} vs {b}");
+                        assert!(differ(&ia, &ib) < 1e-7, "{ext:?}: {ia:?} vs {ib:?}");
+                        exits += 1;
+                    }
+                    _ => panic!("{ext:?}: one crossed, the other not"),
+                }
+                h.step(1e-3);
+            }
+            assert!(through > 1000 && exits > 10, "{ext:?}: {through} {exits}");
+        }
+        // The coil into the resistor through the bridge (R / L = 5e4 / s) is
+        // too stiff for a few expansions: those pieces take the exponentials.
+        let ext = Extensions {
+            l_coil: 0.01,
+            load_type: 1,
+            ..Extensions::OFF
+        };
+        let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+        let mut stiff = 0;
+        for _ in 0..500 {
+            let c = h.coefficients();
+            let xi = h.xi_with(&c);
+            h.regime_data(&c, h.regime);
+            let length = h.cache.regime().scan.min(1e-3);
+            stiff += usize::from(march(h.cache.regime(), &c, &xi, length, None).is_none());
+            h.step(1e-3);
+        }
+        assert!(stiff > 100 && h.switches > 10, "{stiff} {}", h.switches);
+    }
 }
