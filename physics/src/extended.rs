@@ -359,6 +359,9 @@ struct PieceCache {
     regimes: Vec<RegimeData>,
     next_regime: usize,
     current: usize,
+    /// The constants a step takes, with what they were made from (a dozen
+    /// divisions, a sizeable part of a step without a switch).
+    coefficients: Option<(Params, Extensions, u64, Coefficients)>,
 }
 
 /// How many regimes' data are kept: the regimes a run goes through in turn.
@@ -403,6 +406,7 @@ impl Clone for PieceCache {
         }
         (self.next, self.last) = (source.next, source.last);
         (self.next_regime, self.current) = (source.next_regime, source.current);
+        self.coefficients = source.coefficients;
     }
 }
 
@@ -1137,7 +1141,14 @@ impl ExtendedHarvester {
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
     /// along its polynomial, the base velocity with it.
     pub fn step(&mut self, h: f64) {
-        let c = self.coefficients();
+        let c = match self.cache.coefficients {
+            Some((p, e, r, c)) if p == self.params && e == self.ext && r == self.r_load.to_bits() => c,
+            _ => {
+                let c = self.coefficients();
+                self.cache.coefficients = Some((self.params, self.ext, self.r_load.to_bits(), c));
+                c
+            }
+        };
         let mut xi = self.xi_with(&c);
         let mut remaining = h;
         let mut switched = false;
