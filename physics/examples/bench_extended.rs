@@ -1,14 +1,19 @@
 //! Speed of the extended stepper against the linear one, on the physics alone:
 //!
 //! ```text
-//! cargo run --release -p ehsa_physics --example bench_extended
+//! cargo run --release -p ehsa_physics --example bench_extended [case]
 //! ```
 //!
 //! A 20-s run from rest at 1-ms steps, best and median of several repetitions,
-//! for the linear stepper (the paper's model, what the FMU runs today), the
-//! extended stepper with everything off, each extension alone and all together,
-//! and the power-flow efficiency model alone, behind the battery and with all.
-//! The issue asks for at most 5x the linear model with the extensions on.
+//! for the linear stepper (the paper's model, what the FMU runs with every
+//! extension off), the extended stepper with everything off, each extension
+//! alone, the realistic study's stops and battery, all together, and the
+//! power-flow efficiency model alone, behind the battery and with all; with
+//! an argument, the cases whose names contain it only (for a profiler:
+//! `valgrind --tool=callgrind` counts instructions, steadier than the time on
+//! a shared machine). The issue asks for at most 5x the linear model with the
+//! extensions on; docs/model-notes.md (Sect. 9) has the numbers and what is
+//! left above it.
 
 use ehsa_physics::extended::{ExtendedHarvester, Extensions};
 use ehsa_physics::{Harvester, Inputs, Params};

@@ -10,7 +10,15 @@
 //! `exp(M_r h)`; each regime's boundary is a linear function `g . xi` of the
 //! state, scanned on the exact solution and located by Newton's method in a
 //! bisection bracket to 1e-13 s, after which the step goes on in the next regime. The energies are
-//! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential.
+//! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential
+//! on the recurring pieces (a step, a scan), whose exponentials and Gram
+//! matrices are cached. A piece that switches, and the rest of its step, are
+//! taken on the solution's Taylor expansion instead (`xi(t) = sum (M t)^k xi /
+//! k!`, truncated below 1e-17 of the state in the balanced norm of `M`): the
+//! exit is then a scalar polynomial, and every energy, a product of two rows
+//! with the state, the integral of a product of two polynomials. Regimes too
+//! stiff for a few expansions (a coil's `R / L` into the resistor) keep the
+//! exponentials.
 //!
 //! With a coil inductance the current is a state of `xi` too. With the
 //! power-flow efficiency model each direction of the power through the
