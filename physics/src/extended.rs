@@ -367,9 +367,6 @@ struct PieceCache {
     regimes: Vec<RegimeData>,
     next_regime: usize,
     current: usize,
-    /// The constants a step takes, with what they were made from (a dozen
-    /// divisions, a sizeable part of a step without a switch).
-    coefficients: Option<(Params, Extensions, u64, Coefficients)>,
 }
 
 /// How many regimes' data are kept: the regimes a run goes through in turn.
@@ -414,7 +411,6 @@ impl Clone for PieceCache {
         }
         (self.next, self.last) = (source.next, source.last);
         (self.next_regime, self.current) = (source.next_regime, source.current);
-        self.coefficients = source.coefficients;
     }
 }
 
@@ -1149,14 +1145,7 @@ impl ExtendedHarvester {
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
     /// along its polynomial, the base velocity with it.
     pub fn step(&mut self, h: f64) {
-        let c = match self.cache.coefficients {
-            Some((p, e, r, c)) if p == self.params && e == self.ext && r == self.r_load.to_bits() => c,
-            _ => {
-                let c = self.coefficients();
-                self.cache.coefficients = Some((self.params, self.ext, self.r_load.to_bits(), c));
-                c
-            }
-        };
+        let c = self.coefficients();
         let mut xi = self.xi_with(&c);
         let mut remaining = h;
         let mut switched = false;
