@@ -1,14 +1,19 @@
 //! Speed of the extended stepper against the linear one, on the physics alone:
 //!
 //! ```text
-//! cargo run --release -p ehsa_physics --example bench_extended
+//! cargo run --release -p ehsa_physics --example bench_extended [case]
 //! ```
 //!
 //! A 20-s run from rest at 1-ms steps, best and median of several repetitions,
-//! for the linear stepper (the paper's model, what the FMU runs today), the
-//! extended stepper with everything off, each extension alone and all together,
-//! and the power-flow efficiency model alone, behind the battery and with all.
-//! The issue asks for at most 5x the linear model with the extensions on.
+//! for the linear stepper (the paper's model, what the FMU runs with every
+//! extension off), the extended stepper with everything off, each extension
+//! alone, the realistic study's stops and battery, all together, and the
+//! power-flow efficiency model alone, behind the battery and with all; with
+//! an argument, the cases whose names contain it only (for a profiler:
+//! `valgrind --tool=callgrind` counts instructions, steadier than the time on
+//! a shared machine). The issue asks for at most 5x the linear model with the
+//! extensions on; docs/model-notes.md (Sect. 9) has the numbers and what is
+//! left above it.
 
 use ehsa_physics::extended::{ExtendedHarvester, Extensions};
 use ehsa_physics::{Harvester, Inputs, Params};
@@ -77,6 +82,18 @@ fn main() {
             },
         ),
         (
+            // The realistic study's stops and battery
+            // (python/ehsa_fmu/study/realistic.py: BATTERY).
+            "study: stops, battery",
+            Extensions {
+                stroke_max: 0.05,
+                k_stop: 1e6,
+                c_stop: 2000.0,
+                load_type: 2,
+                ..off
+            },
+        ),
+        (
             "all together",
             Extensions {
                 f_c: 300.0,
@@ -121,7 +138,9 @@ fn main() {
             },
         ),
     ];
-    for (name, ext) in cases {
+    // An argument runs the cases whose names contain it only (for a profiler).
+    let only = std::env::args().nth(1).unwrap_or_default();
+    for (name, ext) in cases.into_iter().filter(|(name, _)| name.contains(only.as_str())) {
         let mut switches = 0;
         let (best, median) = time(|| {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, r_load, 0.0);

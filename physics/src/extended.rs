@@ -10,7 +10,15 @@
 //! `exp(M_r h)`; each regime's boundary is a linear function `g . xi` of the
 //! state, scanned on the exact solution and located by Newton's method in a
 //! bisection bracket to 1e-13 s, after which the step goes on in the next regime. The energies are
-//! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential.
+//! quadratic forms `integral xi^T Q xi`, each taken with Van Loan's exponential
+//! on the recurring pieces (a step, a scan), whose exponentials and Gram
+//! matrices are cached. A piece that switches, and the rest of its step, are
+//! taken on the solution's Taylor expansion instead (`xi(t) = sum (M t)^k xi /
+//! k!`, truncated below 1e-17 of the state in the balanced norm of `M`): the
+//! exit is then a scalar polynomial, and every energy, a product of two rows
+//! with the state, the integral of a product of two polynomials. Regimes too
+//! stiff for a few expansions (a coil's `R / L` into the resistor) keep the
+//! exponentials.
 //!
 //! With a coil inductance the current is a state of `xi` too. With the
 //! power-flow efficiency model each direction of the power through the
@@ -363,11 +371,45 @@ const CACHE_CAPACITY: usize = 64;
 /// The recurring pieces, replaced round-robin once full. Its storage is
 /// taken once, at the first piece (or the first copy into it), for the full
 /// capacity: a step, or an FMU state taken or restored in place, allocates
-/// nothing after that.
+/// nothing after that. Everything in it is a function of its key (and of the
+/// parameters, fixed over a run) alone, so that a fresh instance rebuilds
+/// the very same bits.
 #[derive(Debug, Default)]
 struct PieceCache {
-    entries: Vec<(Key, Piece)>,
+    /// The keys apart from the pieces, so that a search reads 64 keys and
+    /// not 64 pieces of 4 kB.
+    keys: Vec<Key>,
+    pieces: Vec<Piece>,
     next: usize,
+    /// The slot found last: from step to step, the same piece recurs.
+    last: usize,
+    /// The regimes visited last with what depends on each alone (a run
+    /// alternates between a few), replaced round-robin, and the one stepped
+    /// last.
+    regimes: Vec<RegimeData>,
+    next_regime: usize,
+    current: usize,
+}
+
+/// How many regimes' data are kept: the regimes a run goes through in turn.
+const REGIME_CAPACITY: usize = 32;
+
+/// What a step needs of its regime, built once per visit of the regime
+/// rather than once per piece.
+#[derive(Clone, Copy, Debug)]
+struct RegimeData {
+    regime: Regime,
+    r_load: u64,
+    matrix: Mat,
+    sparse: Sparse,
+    /// [`balanced_norm`] of the matrix.
+    norm: f64,
+    exits: Exits,
+    scan: f64,
+    /// The body's acceleration and the base's velocity as rows: the base's
+    /// power is `m` times their product.
+    body_acc: Row,
+    base_vel: Row,
 }
 
 impl Clone for PieceCache {
@@ -379,41 +421,90 @@ impl Clone for PieceCache {
 
     /// Copies the filled slots only, into storage of the full capacity.
     fn clone_from(&mut self, source: &Self) {
-        if source.entries.is_empty() {
-            self.entries.clear();
+        if source.keys.is_empty() && source.regimes.is_empty() {
+            self.keys.clear();
+            self.pieces.clear();
+            self.regimes.clear();
         } else {
             self.reserve();
-            self.entries.clone_from(&source.entries);
+            self.keys.clone_from(&source.keys);
+            self.pieces.clone_from(&source.pieces);
+            self.regimes.clone_from(&source.regimes);
         }
-        self.next = source.next;
+        (self.next, self.last) = (source.next, source.last);
+        (self.next_regime, self.current) = (source.next_regime, source.current);
     }
 }
 
 impl PieceCache {
     fn reserve(&mut self) {
-        self.entries
-            .reserve_exact(CACHE_CAPACITY.saturating_sub(self.entries.len()));
+        self.keys.reserve_exact(CACHE_CAPACITY.saturating_sub(self.keys.len()));
+        self.pieces
+            .reserve_exact(CACHE_CAPACITY.saturating_sub(self.pieces.len()));
+        self.regimes
+            .reserve_exact(REGIME_CAPACITY.saturating_sub(self.regimes.len()));
     }
 
-    fn find(&self, key: &Key) -> Option<usize> {
-        self.entries.iter().position(|(k, _)| k == key)
+    fn find(&mut self, key: &Key) -> Option<usize> {
+        if self.keys.get(self.last) == Some(key) {
+            return Some(self.last);
+        }
+        let slot = self.keys.iter().position(|k| k == key)?;
+        self.last = slot;
+        Some(slot)
     }
 
     /// The slot `piece` is stored in under `key`.
     fn insert(&mut self, key: Key, piece: Piece) -> usize {
-        if self.entries.len() < CACHE_CAPACITY {
+        let slot = if self.keys.len() < CACHE_CAPACITY {
             self.reserve();
-            self.entries.push((key, piece));
-            return self.entries.len() - 1;
-        }
-        let slot = self.next;
-        self.entries[slot] = (key, piece);
-        self.next = (slot + 1) % CACHE_CAPACITY;
+            self.keys.push(key);
+            self.pieces.push(piece);
+            self.keys.len() - 1
+        } else {
+            let slot = self.next;
+            (self.keys[slot], self.pieces[slot]) = (key, piece);
+            self.next = (slot + 1) % CACHE_CAPACITY;
+            slot
+        };
+        self.last = slot;
         slot
     }
 
     fn piece(&self, slot: usize) -> &Piece {
-        &self.entries[slot].1
+        &self.pieces[slot]
+    }
+
+    /// The data of the regime last made by [`ExtendedHarvester::regime_data`].
+    fn regime(&self) -> &RegimeData {
+        &self.regimes[self.current]
+    }
+
+    /// Makes `regime`'s data (for `r_load`) the current, if kept.
+    fn find_regime(&mut self, regime: Regime, r_load: u64) -> bool {
+        let found = |d: &RegimeData| d.regime == regime && d.r_load == r_load;
+        if self.regimes.get(self.current).is_some_and(found) {
+            return true;
+        }
+        match self.regimes.iter().position(found) {
+            Some(i) => {
+                self.current = i;
+                true
+            }
+            None => false,
+        }
+    }
+
+    fn insert_regime(&mut self, data: RegimeData) {
+        if self.regimes.len() < REGIME_CAPACITY {
+            self.reserve();
+            self.regimes.push(data);
+            self.current = self.regimes.len() - 1;
+        } else {
+            self.current = self.next_regime;
+            self.regimes[self.current] = data;
+            self.next_regime = (self.current + 1) % REGIME_CAPACITY;
+        }
     }
 }
 
@@ -546,9 +637,13 @@ impl ExtendedHarvester {
     }
 
     fn xi(&self) -> Vec10 {
-        let (s, c) = (self.coefficients().w * self.time).sin_cos();
+        self.xi_with(&self.coefficients())
+    }
+
+    fn xi_with(&self, c: &Coefficients) -> Vec10 {
+        let (s, c) = (c.w * self.time).sin_cos();
         let [a, a1, a2] = self.a_base;
-        Vec10::from_column_slice(&[self.z, self.v, self.current, self.v_base, s, c, 1.0, a, a1, a2])
+        vector([self.z, self.v, self.current, self.v_base, s, c, 1.0, a, a1, a2])
     }
 
     /// The base acceleration `y''` as a row.
@@ -1084,23 +1179,34 @@ impl ExtendedHarvester {
         (phi_t.transpose(), integrals)
     }
 
-    /// The cache slot of the piece of `regime` of length `tau`, made if new.
-    fn piece(&mut self, c: &Coefficients, m: &Mat, regime: Regime, tau: f64) -> usize {
+    /// The cache slot of the piece of the cached regime's data (`regime`) of
+    /// length `tau`, made if new.
+    fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64) -> usize {
         let key = (regime, tau.to_bits(), self.r_load.to_bits());
         if let Some(slot) = self.cache.find(&key) {
             return slot;
         }
+        self.new_piece(c, regime, tau, key)
+    }
+
+    // Out of line: a step that finds its piece keeps a small frame.
+    #[cold]
+    #[inline(never)]
+    fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key) -> usize {
+        let m = self.cache.regime().matrix;
         let [q_v, q_i, q_in, q_vi] = self.forms(c, regime);
-        let (phi, g_v) = van_loan(m, &q_v, tau);
-        let g_i = if c.l_coil > 0.0 {
-            van_loan(m, &q_i, tau).1
-        } else {
-            Mat::zeros()
+        // Symmetric to the last bit: the form reads one triangle.
+        let gram = |q: &Mat| {
+            let g = van_loan(&m, q, tau).1;
+            (g + g.transpose()) * 0.5
         };
-        let (_, g_in) = van_loan(m, &q_in, tau);
+        let phi = van_loan(&m, &q_v, tau).0;
+        let g_v = gram(&q_v);
+        let g_i = if c.l_coil > 0.0 { gram(&q_i) } else { Mat::zeros() };
+        let g_in = gram(&q_in);
         // The transmission's loss takes `integral v I` of the current state.
         let g_vi = if c.l_coil > 0.0 && c.power_flow {
-            van_loan(m, &q_vi, tau).1
+            gram(&q_vi)
         } else {
             Mat::zeros()
         };
@@ -1116,69 +1222,122 @@ impl ExtendedHarvester {
         )
     }
 
+    /// Makes the cache's regime data `regime`'s, unless it is already.
+    fn regime_data(&mut self, c: &Coefficients, regime: Regime) {
+        let r_load = self.r_load.to_bits();
+        if self.cache.find_regime(regime, r_load) {
+            return;
+        }
+        let matrix = self.matrix(c, regime);
+        let mut exits = Exits::new();
+        self.exit_rows(c, regime, &mut exits);
+        self.cache.insert_regime(RegimeData {
+            regime,
+            r_load,
+            matrix,
+            sparse: Sparse::new(&matrix),
+            norm: balanced_norm(&matrix),
+            exits,
+            scan: scan_length(&matrix),
+            body_acc: self.acceleration(c, regime) + Self::base_acceleration(c),
+            base_vel: Self::base_velocity(c),
+        });
+    }
+
+    /// The piece of the cached regime by exponentials, for regimes too stiff
+    /// for [`march`]: Van Loan's moments, and Newton's method on `exp(M t)`
+    /// for a switch; `known`, a cached piece's end state and integrals.
+    fn exponential_piece(
+        &self,
+        c: &Coefficients,
+        xi: &Vec10,
+        length: f64,
+        known: Option<(Vec10, [f64; 4])>,
+    ) -> Outcome {
+        let d = self.cache.regime();
+        let (regime, m) = (d.regime, d.matrix);
+        let (end, integrals) = known.unwrap_or_else(|| {
+            let (phi, integrals) = self.integrals(c, &m, regime, xi, length);
+            (phi * xi, integrals)
+        });
+        // Each exit that holds at the end crossed once in the piece
+        // (the scan's premise): the earliest crossing is the switch.
+        let Some((exit, tau, at)) = d
+            .exits
+            .iter()
+            .filter(|(_, g)| row_dot(g, &end) > 0.0)
+            .map(|&(exit, g)| {
+                let (tau, x) = locate(&m, xi, &g, length, &end);
+                (exit, tau, x)
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+        else {
+            return Outcome::Through { end, integrals };
+        };
+        let (_, integrals) = self.integrals(c, &m, regime, xi, tau);
+        Outcome::Exit {
+            exit,
+            tau,
+            at,
+            integrals,
+        }
+    }
+
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
     /// along its polynomial, the base velocity with it.
     pub fn step(&mut self, h: f64) {
         let c = self.coefficients();
-        let mut xi = self.xi();
-        let mut rows = Exits::new();
+        let mut xi = self.xi_with(&c);
         let mut remaining = h;
         let mut switched = false;
         // Bounded by the pieces of a step: a scan length or a switch each.
         for _ in 0..1_000_000 {
             let regime = self.regime;
-            let m = self.matrix(&c, regime);
-            self.exit_rows(&c, regime, &mut rows);
-            let scan = scan_length(&m);
+            self.regime_data(&c, regime);
+            let scan = self.cache.regime().scan;
             let length = remaining.min(scan);
             // Before a switch the lengths recur step after step; after one,
-            // not: the rest of such a step is taken with its moments.
-            let (end, integrals) = if length == scan || !switched {
-                let slot = self.piece(&c, &m, regime, length);
-                let piece = self.cache.piece(slot);
-                let quadratic = |g: &Mat| (g * xi).dot(&xi);
-                // integral v I only where it is made (power flow with a coil).
-                let vi = if c.power_flow && c.l_coil > 0.0 {
-                    quadratic(&piece.g_vi)
+            // not: the rest of such a step is expanded afresh. A switch is
+            // located on the piece's Taylor expansion.
+            let d = self.cache.regime();
+            let outcome = if length == scan || !switched {
+                let slot = self.piece(&c, regime, length);
+                let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
+                let d = self.cache.regime();
+                if !d.exits.iter().any(|(_, g)| row_dot(g, &end) > 0.0) {
+                    Outcome::Through { end, integrals }
                 } else {
-                    0.0
-                };
-                let integrals = [quadratic(&piece.g_v), quadratic(&piece.g_i), quadratic(&piece.g_in), vi];
-                (piece.phi * xi, integrals)
+                    march(d, &c, &xi, length, Some(&end))
+                        .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals))))
+                }
             } else {
-                let (phi, integrals) = self.integrals(&c, &m, regime, &xi, length);
-                (phi * xi, integrals)
+                march(d, &c, &xi, length, None).unwrap_or_else(|| self.exponential_piece(&c, &xi, length, None))
             };
-            let outside = |x: &Vec10| rows.iter().any(|(_, g)| (g * x)[0] > 0.0);
-            if !outside(&end) {
-                self.accumulate(&c, &xi, &end, length, integrals);
-                xi = end;
-                remaining -= length;
-            } else {
-                // Each exit that holds at the end crossed once in the piece
-                // (the scan's premise): the earliest crossing is the switch.
-                let (exit, hi, at_hi) = rows
-                    .iter()
-                    .filter(|(_, g)| (g * end)[0] > 0.0)
-                    .map(|&(exit, g)| {
-                        let (tau, x) = locate(&m, &xi, &g, length, &end);
-                        (exit, tau, x)
-                    })
-                    .min_by(|a, b| a.1.total_cmp(&b.1))
-                    .expect("an exit crossed");
-                let (_, integrals) = self.integrals(&c, &m, regime, &xi, hi);
-                self.accumulate(&c, &xi, &at_hi, hi, integrals);
-                xi = at_hi;
-                remaining -= hi;
-                self.regime = self.switch(&c, exit, &xi);
-                if self.regime.slide == 0 {
-                    xi[V] = 0.0;
+            match outcome {
+                Outcome::Through { end, integrals } => {
+                    self.accumulate(&c, &xi, &end, length, integrals);
+                    xi = end;
+                    remaining -= length;
                 }
-                if self.regime.conduct == 0 {
-                    xi[I] = 0.0;
+                Outcome::Exit {
+                    exit,
+                    tau,
+                    at,
+                    integrals,
+                } => {
+                    self.accumulate(&c, &xi, &at, tau, integrals);
+                    xi = at;
+                    remaining -= tau;
+                    self.regime = self.switch(&c, exit, &xi);
+                    if self.regime.slide == 0 {
+                        xi[V] = 0.0;
+                    }
+                    if self.regime.conduct == 0 {
+                        xi[I] = 0.0;
+                    }
+                    self.switches += 1;
+                    switched = true;
                 }
-                self.switches += 1;
-                switched = true;
             }
             if remaining <= 1e-15 * h {
                 break;
@@ -1280,6 +1439,59 @@ impl ExtendedHarvester {
     }
 }
 
+/// The end state and the integrals (as [`ExtendedHarvester::integrals`]) of
+/// a cached piece from `xi`: `phi xi` and the Gram matrices' products
+/// together, column by column, skipping the state's zero entries (the
+/// current without a coil, the external input when there is none), and
+/// those of the Gram matrices that are zero (no coil, or no power flow).
+/// Every piece is applied here, cached or rebuilt alike: the same bits.
+fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
+    let coil = c.l_coil > 0.0;
+    let vi = coil && c.power_flow;
+    // Plain arrays: nalgebra's iterators cost more than the arithmetic here.
+    let x = &xi.data.0[0];
+    let mut end = [0.0; N];
+    for (column, &xj) in piece.phi.data.0.iter().zip(x) {
+        if xj != 0.0 {
+            for i in 0..N {
+                end[i] += column[i] * xj;
+            }
+        }
+    }
+    // The symmetric form, each pair once, the rows of the state's zero
+    // entries skipped (fixed bounds: no index checks).
+    let form = |g: &Mat| {
+        let g = &g.data.0;
+        let mut sum = 0.0;
+        for i in 0..N {
+            if x[i] != 0.0 {
+                let mut off = 0.0;
+                for j in i + 1..N {
+                    off += g[i][j] * x[j];
+                }
+                sum += x[i] * (g[i][i] * x[i] + 2.0 * off);
+            }
+        }
+        sum
+    };
+    let i2 = if coil { form(&piece.g_i) } else { 0.0 };
+    let vi = if vi { form(&piece.g_vi) } else { 0.0 };
+    (vector(end), [form(&piece.g_v), i2, form(&piece.g_in), vi])
+}
+
+/// The state from its entries, in place (nalgebra's conversions copy
+/// through uninitialized storage).
+fn vector(x: [f64; N]) -> Vec10 {
+    Vec10::from_array_storage(nalgebra::ArrayStorage([x]))
+}
+
+/// `g . x` on plain arrays (nalgebra's product of a row and a column goes
+/// through its general matrix product).
+fn row_dot(g: &Row, x: &Vec10) -> f64 {
+    let (g, x) = (&g.data.0, &x.data.0[0]);
+    (0..N).map(|i| g[i][0] * x[i]).sum()
+}
+
 /// `(a^T b + b^T a) / 2`.
 fn symmetric(a: &Row, b: &Row) -> Mat {
     (a.transpose() * b + b.transpose() * a) * 0.5
@@ -1335,6 +1547,352 @@ fn locate(m: &Mat, xi: &Vec10, g: &Row, length: f64, end: &Vec10) -> (f64, Vec10
         }
     }
     (hi, at_hi)
+}
+
+/// Truncation of a Taylor expansion, relative to the state in the balanced
+/// norm: below the rounding of the exponential it replaces.
+const TAYLOR_TOLERANCE: f64 = 1e-17;
+/// Longest sub-interval of an expansion, as `|B| h` (`B` the balanced
+/// matrix): then `MAX_TERMS` terms reach the tolerance (`e / 20! = 1.1e-18`).
+const TAYLOR_REACH: f64 = 1.0;
+const MAX_TERMS: usize = 20;
+/// `1 / (d + 1)`: the series' factors without a division each.
+const RECIPROCALS: [f64; 2 * MAX_TERMS] = {
+    let mut r = [0.0; 2 * MAX_TERMS];
+    let mut d = 0;
+    while d < 2 * MAX_TERMS {
+        r[d] = 1.0 / (d + 1) as f64;
+        d += 1;
+    }
+    r
+};
+/// Stiffer pieces (the coil's `R / L` into the resistor) than this many
+/// sub-intervals are left to the exponentials.
+const MAX_SUBINTERVALS: usize = 4;
+
+/// A regime's matrix as its nonzero entries, row by row (about 20 of 100).
+#[derive(Clone, Copy, Debug)]
+struct Sparse {
+    entries: [(u8, u8, f64); N * N],
+    len: usize,
+}
+
+impl Sparse {
+    fn new(m: &Mat) -> Self {
+        let mut s = Self {
+            entries: [(0, 0, 0.0); N * N],
+            len: 0,
+        };
+        for i in 0..N {
+            for j in 0..N {
+                if m[(i, j)] != 0.0 {
+                    s.entries[s.len] = (i as u8, j as u8, m[(i, j)]);
+                    s.len += 1;
+                }
+            }
+        }
+        s
+    }
+
+    /// `M x h / k`: the next term of a Taylor series from the last.
+    fn next_term(&self, x: &[f64; N], scale: f64) -> [f64; N] {
+        let mut y = [0.0; N];
+        for &(i, j, a) in &self.entries[..self.len] {
+            y[i as usize] += a * x[j as usize];
+        }
+        y.map(|yi| yi * scale)
+    }
+}
+
+/// The infinity norm of `D^-1 M D`, `D` the diagonal (of powers of 2) that
+/// balances rows against columns (Parlett and Reinsch): a bound of the rate
+/// at which the solution turns, in a norm that weighs each state by its own
+/// scale, for the Taylor expansion's remainder.
+fn balanced_norm(m: &Mat) -> f64 {
+    let mut d = [1.0f64; N];
+    for _ in 0..30 {
+        let mut changed = false;
+        for i in 0..N {
+            let (mut column, mut row) = (0.0, 0.0);
+            for j in (0..N).filter(|&j| j != i) {
+                column += m[(j, i)].abs() * d[i] / d[j];
+                row += m[(i, j)].abs() * d[j] / d[i];
+            }
+            if column == 0.0 || row == 0.0 || !(column + row).is_finite() {
+                continue;
+            }
+            let f = (0.5 * (row / column).log2()).round().exp2();
+            if column * f + row / f < 0.95 * (column + row) {
+                d[i] *= f;
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    (0..N)
+        .map(|i| (0..N).map(|j| m[(i, j)].abs() * d[j] / d[i]).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+/// The exact solution over a sub-interval of length `h` from `xi` as its
+/// Taylor polynomial in `theta = t / h`: `xi(theta h) = sum_k p_k theta^k`,
+/// `p_k = (M h)^k xi / k!`, to the terms whose remainder
+/// `(|B| h)^n / n! exp(|B| h)` is below [`TAYLOR_TOLERANCE`].
+struct Expansion {
+    p: [[f64; N]; MAX_TERMS],
+    len: usize,
+}
+
+impl Expansion {
+    fn new(m: &Sparse, norm: f64, xi: &Vec10, h: f64) -> Self {
+        let x = norm * h;
+        let bound = x.exp();
+        let mut e = Self {
+            p: [[0.0; N]; MAX_TERMS],
+            len: 1,
+        };
+        e.p[0] = xi.data.0[0];
+        // `x^n / n!` for the next `n`.
+        let mut remainder = x;
+        while e.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
+            e.p[e.len] = m.next_term(&e.p[e.len - 1], h * RECIPROCALS[e.len - 1]);
+            e.len += 1;
+            remainder *= x / e.len as f64;
+        }
+        e
+    }
+
+    /// The state at `theta`, by Horner's rule.
+    fn at(&self, theta: f64) -> Vec10 {
+        let mut x = self.p[self.len - 1];
+        for p in self.p[..self.len - 1].iter().rev() {
+            for i in 0..N {
+                x[i] = x[i] * theta + p[i];
+            }
+        }
+        vector(x)
+    }
+
+    /// The coefficients of `g . xi(theta h)`.
+    fn along(&self, g: &Row) -> [f64; MAX_TERMS] {
+        let mut c = [0.0; MAX_TERMS];
+        for (ck, p) in c.iter_mut().zip(&self.p[..self.len]) {
+            *ck = (0..N).map(|i| g[i] * p[i]).sum();
+        }
+        c
+    }
+
+    /// `integral_0^(theta h) (a . xi)(b . xi) dt` from the coefficients of
+    /// both: `h sum_jk a_j b_k theta^(j+k+1) / (j+k+1)`.
+    fn product_integral(&self, a: &[f64; MAX_TERMS], b: &[f64; MAX_TERMS], theta: f64, h: f64) -> f64 {
+        let n = self.len;
+        let mut conv = [0.0; 2 * MAX_TERMS];
+        for j in 0..n {
+            for k in 0..n {
+                conv[j + k] += a[j] * b[k];
+            }
+        }
+        Self::integrate(&conv[..2 * n - 1], theta, h)
+    }
+
+    /// As [`Expansion::product_integral`] with `b = a`: each pair once.
+    fn square_integral(&self, a: &[f64; MAX_TERMS], theta: f64, h: f64) -> f64 {
+        let n = self.len;
+        let mut conv = [0.0; 2 * MAX_TERMS];
+        for j in 0..n {
+            conv[2 * j] += a[j] * a[j];
+            let twice = 2.0 * a[j];
+            for k in j + 1..n {
+                conv[j + k] += twice * a[k];
+            }
+        }
+        Self::integrate(&conv[..2 * n - 1], theta, h)
+    }
+
+    /// `h sum_d conv_d theta^(d+1) / (d+1)`, by Horner's rule.
+    fn integrate(conv: &[f64], theta: f64, h: f64) -> f64 {
+        let mut sum = 0.0;
+        for (d, c) in conv.iter().enumerate().rev() {
+            sum = sum * theta + c * RECIPROCALS[d];
+        }
+        sum * theta * h
+    }
+
+    /// The integrals of [`ExtendedHarvester::integrals`] up to `theta`.
+    fn integrals(&self, d: &RegimeData, c: &Coefficients, theta: f64, h: f64) -> [f64; 4] {
+        let coil = c.l_coil > 0.0;
+        let component = |k: usize| {
+            let mut a = [0.0; MAX_TERMS];
+            for (ak, p) in a.iter_mut().zip(&self.p[..self.len]) {
+                *ak = p[k];
+            }
+            a
+        };
+        let v = component(V);
+        let i = if coil { component(I) } else { [0.0; MAX_TERMS] };
+        let v2 = self.square_integral(&v, theta, h);
+        let i2 = if coil { self.square_integral(&i, theta, h) } else { 0.0 };
+        let e_in = c.m * self.product_integral(&self.along(&d.body_acc), &self.along(&d.base_vel), theta, h);
+        let vi = if coil && c.power_flow {
+            self.product_integral(&v, &i, theta, h)
+        } else {
+            0.0
+        };
+        [v2, i2, e_in, vi]
+    }
+
+    /// Where `g . xi` crosses 0 upwards in `(0, 1]` (as [`locate`], in
+    /// `theta`, to `width`), given `g . at_one > 0` for the state `at_one`
+    /// at 1. Newton's method on the polynomial, each iterate judged on the
+    /// state itself, so that `g` is > 0 at the time returned.
+    fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10) {
+        let c = self.along(g);
+        let (g0, g1) = (c[0], row_dot(g, at_one));
+        let rate = |t: f64| {
+            let mut r = 0.0;
+            for k in (1..self.len).rev() {
+                r = r * t + k as f64 * c[k];
+            }
+            r
+        };
+        // On the scalar polynomial first (a tenth of the work), then checked
+        // on the state; should rounding make them disagree, on the state.
+        let scalar = |t: f64| {
+            let mut r = 0.0;
+            for k in (0..self.len).rev() {
+                r = r * t + c[k];
+            }
+            r
+        };
+        let hi = bracket(g0, g1, width, scalar, rate);
+        if hi < 1.0 {
+            let x = self.at(hi);
+            if row_dot(g, &x) > 0.0 {
+                return (hi, x);
+            }
+        }
+        let hi = bracket(g0, g1, width, |t| row_dot(g, &self.at(t)), rate);
+        let x = if hi < 1.0 { self.at(hi) } else { *at_one };
+        (hi, x)
+    }
+}
+
+/// The end of a bracket of `width` in `(0, 1]` about the upward crossing of
+/// `value` (<= 0 at 0, `g0`, and > 0 at 1, `g1`), where `value` is > 0 (or
+/// 1): Newton's method with `rate`, kept inside the bracket by bisection,
+/// and once converged closed by probing just across the root.
+fn bracket(g0: f64, g1: f64, width: f64, mut value: impl FnMut(f64) -> f64, rate: impl Fn(f64) -> f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let mut t = ((-g0) / (g1 - g0)).clamp(0.0, 1.0);
+    for _ in 0..200 {
+        if hi - lo <= width {
+            break;
+        }
+        let gt = value(t);
+        if gt > 0.0 {
+            hi = t;
+        } else {
+            lo = t;
+        }
+        let next = t - gt / rate(t);
+        t = if (next - t).abs() < 0.5 * width {
+            if gt > 0.0 {
+                (t - 0.9 * width).max(lo)
+            } else {
+                (t + 0.9 * width).min(hi)
+            }
+        } else if next > lo && next < hi {
+            next
+        } else {
+            0.5 * (lo + hi)
+        };
+        if t <= lo || t >= hi {
+            t = 0.5 * (lo + hi);
+        }
+    }
+    hi
+}
+
+/// How a piece ended: through to its length, or at an exit.
+enum Outcome {
+    Through {
+        end: Vec10,
+        integrals: [f64; 4],
+    },
+    Exit {
+        exit: Exit,
+        tau: f64,
+        at: Vec10,
+        integrals: [f64; 4],
+    },
+}
+
+/// The piece of length `length` from `xi` in `d`'s regime by Taylor
+/// expansions on equal sub-intervals, each exit watched at their ends; the
+/// earliest crossing in the first sub-interval with one is the switch. Given
+/// `end` (a cached piece's end state, outside the regime), the last
+/// sub-interval takes the exits that hold there as crossed. `None` when the
+/// regime is too stiff for a few sub-intervals.
+fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<&Vec10>) -> Option<Outcome> {
+    const WIDTH: f64 = 1e-13;
+    let count = (d.norm * length / TAYLOR_REACH).ceil().max(1.0);
+    // NaN (a non-finite state or matrix) too.
+    if count.is_nan() || count > MAX_SUBINTERVALS as f64 {
+        return None;
+    }
+    let count = count as usize;
+    let h = length / count as f64;
+    let mut x = *xi;
+    let mut total = [0.0; 4];
+    for j in 0..count {
+        let e = Expansion::new(&d.sparse, d.norm, &x, h);
+        let x_end = e.at(1.0);
+        let known = end.filter(|_| j + 1 == count);
+        let crossed = |g: &Row| row_dot(g, &x_end) > 0.0 || known.is_some_and(|end| row_dot(g, end) > 0.0);
+        let switch = d
+            .exits
+            .iter()
+            .filter(|(_, g)| crossed(g))
+            .map(|&(exit, g)| {
+                // The bracket's end where g holds: the expansion's, else the
+                // cached piece's.
+                let at_one = match known {
+                    Some(end) if row_dot(&g, &x_end) <= 0.0 => end,
+                    _ => &x_end,
+                };
+                let (theta, at) = e.locate(&g, WIDTH / h, at_one);
+                (exit, theta, at)
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((exit, theta, at)) = switch {
+            let part = e.integrals(d, c, theta, h);
+            for (t, p) in total.iter_mut().zip(part) {
+                *t += p;
+            }
+            let tau = if theta == 1.0 && j + 1 == count {
+                length
+            } else {
+                (j as f64 + theta) * h
+            };
+            return Some(Outcome::Exit {
+                exit,
+                tau,
+                at,
+                integrals: total,
+            });
+        }
+        let part = e.integrals(d, c, 1.0, h);
+        for (t, p) in total.iter_mut().zip(part) {
+            *t += p;
+        }
+        x = x_end;
+    }
+    Some(Outcome::Through {
+        end: x,
+        integrals: total,
+    })
 }
 
 fn exp(m: &Mat, h: f64) -> Mat {
@@ -2034,5 +2592,99 @@ mod tests {
         let ratio = e.e_friction / (e.e_load + e.e_int);
         let expected = 1.0 / (p.eta_g * p.eta_b) - 1.0;
         assert!((ratio - expected).abs() < 1e-10 * expected, "{ratio} vs {expected}");
+    }
+    #[test]
+    fn taylor_pieces_agree_with_the_exponentials() {
+        // A piece from the state at each step's start, a step long (or a scan),
+        // two ways: the expansion (to 1e-17 of the state) and the exponentials
+        // (Van Loan, Newton on exp(M t)). Both exact: without a switch they
+        // differ by rounding (seen: 3e-15 of the state, 1.3e-11 of an
+        // integral, whose terms may cancel); at a switch by the 1e-13 s of
+        // its location times the rates (seen: 1e-11 of the state, 4e-9 of
+        // an integral).
+        let scale = |x: &Vec10| x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for ext in [
+            STICKY,
+            STOPS,
+            BATTERY,
+            COIL_BATTERY,
+            ALL,
+            POWER,
+            POWER_BATTERY,
+            POWER_ALL,
+        ] {
+            let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+            let (mut through, mut exits) = (0, 0);
+            for _ in 0..2000 {
+                let c = h.coefficients();
+                let xi = h.xi_with(&c);
+                h.regime_data(&c, h.regime);
+                let length = h.cache.regime().scan.min(1e-3);
+                let taylor = march(h.cache.regime(), &c, &xi, length, None).expect("not stiff");
+                let exact = h.exponential_piece(&c, &xi, length, None);
+                let s = scale(&xi);
+                // The integrals the energies take: I^2 with a coil, v I with
+                // power flow too.
+                let used = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+                let differ = |a: &[f64; 4], b: &[f64; 4]| {
+                    (0..4)
+                        .filter(|&k| used[k])
+                        .map(|k| (a[k] - b[k]).abs() / b[k].abs().max(1e-300))
+                        .fold(0.0, f64::max)
+                };
+                match (taylor, exact) {
+                    (Outcome::Through { end: a, integrals: ia }, Outcome::Through { end: b, integrals: ib }) => {
+                        assert!((a - b).amax() < 1e-13 * s, "{ext:?}: {a} vs {b}");
+                        assert!(differ(&ia, &ib) < 1e-9, "{ext:?}: {ia:?} vs {ib:?}");
+                        through += 1;
+                    }
+                    (
+                        Outcome::Exit {
+                            exit: ea,
+                            tau: ta,
+                            at: a,
+                            integrals: ia,
+                        },
+                        Outcome::Exit {
+                            exit: eb,
+                            tau: tb,
+                            at: b,
+                            integrals: ib,
+                        },
+                    ) => {
+                        // Behind the battery both torques may turn at once
+                        // (with z''): either exit leads to the same switch.
+                        let power = |e: Exit| matches!(e, Exit::Gear | Exit::Screw);
+                        let same = format!("{ea:?}") == format!("{eb:?}") || (power(ea) && power(eb));
+                        assert!(same, "{ext:?}: {ea:?} vs {eb:?}");
+                        assert!((ta - tb).abs() <= 2e-13, "{ext:?}: {ta} vs {tb}");
+                        assert!((a - b).amax() < 1e-9 * s, "{ext:?}: {a} vs {b}");
+                        assert!(differ(&ia, &ib) < 1e-7, "{ext:?}: {ia:?} vs {ib:?}");
+                        exits += 1;
+                    }
+                    _ => panic!("{ext:?}: one crossed, the other not"),
+                }
+                h.step(1e-3);
+            }
+            assert!(through > 1000 && exits > 10, "{ext:?}: {through} {exits}");
+        }
+        // The coil into the resistor through the bridge (R / L = 5e4 / s) is
+        // too stiff for a few expansions: those pieces take the exponentials.
+        let ext = Extensions {
+            l_coil: 0.01,
+            load_type: 1,
+            ..Extensions::OFF
+        };
+        let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+        let mut stiff = 0;
+        for _ in 0..500 {
+            let c = h.coefficients();
+            let xi = h.xi_with(&c);
+            h.regime_data(&c, h.regime);
+            let length = h.cache.regime().scan.min(1e-3);
+            stiff += usize::from(march(h.cache.regime(), &c, &xi, length, None).is_none());
+            h.step(1e-3);
+        }
+        assert!(stiff > 100 && h.switches > 10, "{stiff} {}", h.switches);
     }
 }
