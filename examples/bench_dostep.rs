@@ -519,7 +519,8 @@ fn guid_and_p_avg() -> (CString, u32) {
 }
 
 /// The extension cases timed as whole 20-s runs: those of
-/// physics/examples/bench_extended.rs, `load_type` the one Integer.
+/// physics/examples/bench_extended.rs (`load_type` and `efficiency_model`
+/// set as Integers, as the table declares them).
 const EXTENSION_CASES: [(&str, &[(&str, f64)]); 6] = [
     ("viscous c_v = 50", &[("c_v", 50.0)]),
     ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
@@ -717,7 +718,10 @@ fn extensions() {
             let fmu = Fmu::new(&api, &guid, &callbacks);
             for &(name, value) in values {
                 let vr = description.vr(name);
-                let status = if name == "load_type" {
+                let integer = <ballscrew_ehsa::ExportedModel as Model>::variables()
+                    .iter()
+                    .any(|v| v.name == name && v.ty() == fmu_framework::Type::Integer);
+                let status = if integer {
                     unsafe { (api.set_integer)(fmu.c, &vr, 1, &(value as c_int)) }
                 } else {
                     unsafe { (api.set_real)(fmu.c, &vr, 1, &value) }
