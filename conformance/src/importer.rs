@@ -159,17 +159,23 @@ impl<T: Target> Fmu<T> {
     /// name), initialized at t = 0, ready to step.
     pub fn ready_in(config: &fmu_framework::Configuration) -> Self {
         let fmu = Self::instantiate("test");
-        assert_eq!(unsafe { (T::API.fmi2SetupExperiment)(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-        fmu.configure(config);
-        assert_eq!(unsafe { (T::API.fmi2EnterInitializationMode)(fmu.c) }, OK);
+        fmu.initialize_in(config);
+        fmu
+    }
+
+    /// Sets up the experiment at t = 0, sets `config`'s values and
+    /// initializes (either interface).
+    pub fn initialize_in(&self, config: &fmu_framework::Configuration) {
+        assert_eq!(unsafe { (T::API.fmi2SetupExperiment)(self.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        self.configure(config);
+        assert_eq!(unsafe { (T::API.fmi2EnterInitializationMode)(self.c) }, OK);
         assert_eq!(
-            unsafe { (T::API.fmi2ExitInitializationMode)(fmu.c) },
+            unsafe { (T::API.fmi2ExitInitializationMode)(self.c) },
             OK,
             "{}: {:?}",
             config.name,
-            fmu.log.messages()
+            self.log.messages()
         );
-        fmu
     }
 
     /// Sets the values of `config`, each of which must be accepted.

@@ -157,17 +157,7 @@ fn ready_in<T: Target>(fmu: &Fmu<T>, config: &fmu_framework::Configuration, inpu
     for &(vr, x) in inputs {
         assert_eq!(fmu.set_vr(vr, x), OK);
     }
-    let api = fmu.api();
-    assert_eq!(unsafe { (api.fmi2SetupExperiment)(fmu.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-    fmu.configure(config);
-    assert_eq!(unsafe { (api.fmi2EnterInitializationMode)(fmu.c) }, OK);
-    assert_eq!(
-        unsafe { (api.fmi2ExitInitializationMode)(fmu.c) },
-        OK,
-        "{}: {:?}",
-        config.name,
-        fmu.log.messages()
-    );
+    fmu.initialize_in(config);
 }
 
 pub fn me_driven_to<T: Target>(state: MeReached) -> Fmu<T> {
