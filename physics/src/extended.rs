@@ -513,6 +513,12 @@ impl PieceCache {
 /// while sliding the halt and the two power directions.
 const MAX_EXITS: usize = 8;
 
+/// How far ahead a choice made at a switch is judged, s: at the switch the
+/// deciding quantity is 0 to rounding (a torque, or a guard that an
+/// importer's root finder left on either side of 0), so it is taken on its
+/// rate this far ahead, where what holds just after the switch shows.
+const AHEAD: f64 = 1e-9;
+
 /// How many exit guards [`ExtendedHarvester::exit_guards`] reports.
 pub const EXIT_SLOTS: usize = MAX_EXITS;
 
@@ -734,7 +740,6 @@ impl ExtendedHarvester {
             (regime.gear, regime.screw) = (0, 0);
             return regime;
         }
-        const AHEAD: f64 = 1e-9;
         let slide = f64::from(regime.slide);
         let mut best = (f64::NEG_INFINITY, regime);
         for (gear, screw) in [(1, 1), (-1, -1), (-1, 1), (1, -1)] {
@@ -1099,7 +1104,6 @@ impl ExtendedHarvester {
     /// importer having overshot it by its tolerance. Returns whether `z`,
     /// `v` or the current jumped.
     pub fn event(&mut self) -> bool {
-        const AHEAD: f64 = 1e-9;
         let c = self.coefficients();
         let mut xi = self.xi();
         let before = (xi[Z], xi[V], xi[I]);
@@ -1508,45 +1512,33 @@ fn scan_length(m: &Mat) -> f64 {
 
 /// Where `g . xi(tau)` crosses 0 upwards in `(0, length]`, given that it is
 /// <= 0 at 0 and > 0 at `length` (`end`): a time within 1e-13 s after the
-/// crossing, where `g` is > 0, and the state there. Newton's method on the
-/// exact solution (`d/dtau g . xi = g . M xi`), kept inside the bracket by
-/// bisection; once converged, the bracket is closed by probing 1e-13 s back.
+/// crossing, where `g` is > 0, and the state there. [`bracket`]'s Newton
+/// iteration on the exact solution (`d/dtau g . xi = g . M xi`), in time
+/// scaled to the piece.
 fn locate(m: &Mat, xi: &Vec10, g: &Row, length: f64, end: &Vec10) -> (f64, Vec10) {
     const WIDTH: f64 = 1e-13;
-    let (g0, g1) = ((g * xi)[0], (g * end)[0]);
-    let (mut lo, mut hi, mut at_hi) = (0.0, length, *end);
-    // Regula falsi for the first guess.
-    let mut t = (length * (-g0) / (g1 - g0)).clamp(0.0, length);
-    for _ in 0..200 {
-        if hi - lo <= WIDTH {
-            break;
-        }
-        let x = exp(m, t) * xi;
+    // The state at the last time tried (whose rate is asked next), and at
+    // the last time past the crossing.
+    let last = std::cell::Cell::new((f64::NAN, *end));
+    let mut at_hi = *end;
+    let value = |s: f64| {
+        let x = exp(m, length * s) * xi;
+        last.set((s, x));
         let gt = (g * x)[0];
         if gt > 0.0 {
-            hi = t;
             at_hi = x;
-        } else {
-            lo = t;
         }
-        let next = t - gt / (g * (m * x))[0];
-        t = if (next - t).abs() < 0.5 * WIDTH {
-            // At the root to rounding: probe just across it.
-            if gt > 0.0 {
-                (t - 0.9 * WIDTH).max(lo)
-            } else {
-                (t + 0.9 * WIDTH).min(hi)
-            }
-        } else if next > lo && next < hi {
-            next
-        } else {
-            0.5 * (lo + hi)
+        gt
+    };
+    let rate = |s: f64| {
+        let x = match last.get() {
+            (at, x) if at == s => x,
+            _ => exp(m, length * s) * xi,
         };
-        if t <= lo || t >= hi {
-            t = 0.5 * (lo + hi);
-        }
-    }
-    (hi, at_hi)
+        length * (g * (m * x))[0]
+    };
+    let hi = bracket((g * xi)[0], (g * end)[0], WIDTH / length, value, rate);
+    (hi * length, at_hi)
 }
 
 /// Truncation of a Taylor expansion, relative to the state in the balanced
