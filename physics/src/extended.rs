@@ -5,7 +5,7 @@
 //! In every regime (sliding up or down or stuck; free, on a stop or leaving it;
 //! bridge blocking or conducting either way) the model with its excitation is
 //! the affine-linear system `xi' = M_r xi` with
-//! `xi = [z, v, I, y_v, sin(w t), cos(w t), 1, a, a', a'']` (`y_v` the external
+//! `xi = [z, v, sin(w t), cos(w t), 1, I, y_v, a, a', a'']` (`y_v` the external
 //! base velocity, whose rate is the external acceleration `a`). A step is
 //! `exp(M_r h)`; each regime's boundary is a linear function `g . xi` of the
 //! state, scanned on the exact solution and located by Newton's method in a
@@ -33,12 +33,15 @@ use serde::{Deserialize, Serialize};
 const N: usize = 10;
 const Z: usize = 0;
 const V: usize = 1;
+const S: usize = 2;
+const C: usize = 3;
+const ONE: usize = 4;
 /// The coil current, a state with an inductance (else computed, and unused).
-const I: usize = 2;
-const YV: usize = 3;
-const S: usize = 4;
-const C: usize = 5;
-const ONE: usize = 6;
+const I: usize = 5;
+/// The entries before the external input's, which is zero without one: a
+/// step then reads these only.
+const LEAD: usize = 6;
+const YV: usize = 6;
 const A: usize = 7;
 const A1: usize = 8;
 const A2: usize = 9;
@@ -311,6 +314,11 @@ pub struct ExtendedHarvester {
     pub energies: Energies,
     /// Regime switches since the start.
     pub switches: u64,
+    /// `(t, sin(w t), cos(w t))` carried from step to step, as the linear
+    /// stepper carries its phase: valid at `t` only (the time as last
+    /// stepped to; the time set otherwise takes `sin_cos` afresh). State,
+    /// not cache: a resumed FMU state continues on the same bits.
+    pub phase: (f64, f64, f64),
     /// Derived data, rebuilt on demand: never serialized, and copied in
     /// place (no allocation) when an FMU state is taken or restored.
     #[serde(skip)]
@@ -340,11 +348,12 @@ impl Clone for ExtendedHarvester {
             regime,
             energies,
             switches,
+            phase,
             cache,
         } = source;
         (self.params, self.ext, self.r_load, self.v_base, self.a_base) = (*params, *ext, *r_load, *v_base, *a_base);
         (self.time, self.z, self.v, self.current) = (*time, *z, *v, *current);
-        (self.regime, self.energies, self.switches) = (*regime, *energies, *switches);
+        (self.regime, self.energies, self.switches, self.phase) = (*regime, *energies, *switches, *phase);
         self.cache.clone_from(cache);
     }
 }
@@ -389,6 +398,8 @@ struct PieceCache {
     regimes: Vec<RegimeData>,
     next_regime: usize,
     current: usize,
+    /// The coefficients, for the load they were made for.
+    coefficients: Option<(u64, Coefficients)>,
 }
 
 /// How many regimes' data are kept: the regimes a run goes through in turn.
@@ -433,6 +444,7 @@ impl Clone for PieceCache {
         }
         (self.next, self.last) = (source.next, source.last);
         (self.next_regime, self.current) = (source.next_regime, source.current);
+        self.coefficients = source.coefficients;
     }
 }
 
@@ -597,8 +609,11 @@ impl ExtendedHarvester {
             },
             energies: Energies::default(),
             switches: 0,
+            phase: (f64::NAN, 0.0, 0.0),
             cache: PieceCache::default(),
         };
+        let (sin, cos) = (params.excitation_pulsation() * start_time).sin_cos();
+        h.phase = (start_time, sin, cos);
         h.regime = h.classify(&h.xi());
         h
     }
@@ -647,9 +662,14 @@ impl ExtendedHarvester {
     }
 
     fn xi_with(&self, c: &Coefficients) -> Vec10 {
-        let (s, c) = (c.w * self.time).sin_cos();
+        let (at, sin, cos) = self.phase;
+        let (s, c) = if at.to_bits() == self.time.to_bits() {
+            (sin, cos)
+        } else {
+            (c.w * self.time).sin_cos()
+        };
         let [a, a1, a2] = self.a_base;
-        vector([self.z, self.v, self.current, self.v_base, s, c, 1.0, a, a1, a2])
+        vector([self.z, self.v, s, c, 1.0, self.current, self.v_base, a, a1, a2])
     }
 
     /// The base acceleration `y''` as a row.
@@ -1204,8 +1224,8 @@ impl ExtendedHarvester {
             let g = van_loan(&m, q, tau).1;
             (g + g.transpose()) * 0.5
         };
-        let phi = van_loan(&m, &q_v, tau).0;
-        let g_v = gram(&q_v);
+        let (phi, g_v) = van_loan(&m, &q_v, tau);
+        let g_v = (g_v + g_v.transpose()) * 0.5;
         let g_i = if c.l_coil > 0.0 { gram(&q_i) } else { Mat::zeros() };
         let g_in = gram(&q_in);
         // The transmission's loss takes `integral v I` of the current state.
@@ -1290,7 +1310,14 @@ impl ExtendedHarvester {
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
     /// along its polynomial, the base velocity with it.
     pub fn step(&mut self, h: f64) {
-        let c = self.coefficients();
+        let c = match self.cache.coefficients {
+            Some((r_load, c)) if r_load == self.r_load.to_bits() => c,
+            _ => {
+                let c = self.coefficients();
+                self.cache.coefficients = Some((self.r_load.to_bits(), c));
+                c
+            }
+        };
         let mut xi = self.xi_with(&c);
         let mut remaining = h;
         let mut switched = false;
@@ -1347,8 +1374,8 @@ impl ExtendedHarvester {
                 break;
             }
         }
-        // The phase follows absolute time, so that steps are independent.
         self.time += h;
+        self.phase = (self.time, xi[S], xi[C]);
         self.z = xi[Z];
         self.v = xi[V];
         self.current = xi[I];
@@ -1444,42 +1471,45 @@ impl ExtendedHarvester {
 }
 
 /// The end state and the integrals (as [`ExtendedHarvester::integrals`]) of
-/// a cached piece from `xi`: `phi xi` and the Gram matrices' products
-/// together, column by column, skipping the state's zero entries (the
-/// current without a coil, the external input when there is none), and
-/// those of the Gram matrices that are zero (no coil, or no power flow).
+/// a cached piece from `xi`: `phi xi` and the Gram matrices' forms,
+/// skipping the external input's entries when it is zero and the Gram
+/// matrices that are zero (no coil, or no power flow).
 /// Every piece is applied here, cached or rebuilt alike: the same bits.
 fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
-    let coil = c.l_coil > 0.0;
-    let vi = coil && c.power_flow;
-    // Plain arrays: nalgebra's iterators cost more than the arithmetic here.
     let x = &xi.data.0[0];
+    if x[LEAD..].iter().all(|&xj| xj == 0.0) {
+        apply_leading::<LEAD>(piece, c, x)
+    } else {
+        apply_leading::<N>(piece, c, x)
+    }
+}
+
+/// [`apply`] to a state whose entries from `K` on are zero: fixed-length
+/// loops the compiler unrolls, on plain arrays (nalgebra's iterators cost
+/// more than the arithmetic here).
+fn apply_leading<const K: usize>(piece: &Piece, c: &Coefficients, x: &[f64; N]) -> (Vec10, [f64; 4]) {
     let mut end = [0.0; N];
-    for (column, &xj) in piece.phi.data.0.iter().zip(x) {
-        if xj != 0.0 {
-            for i in 0..N {
-                end[i] += column[i] * xj;
-            }
+    for (column, &xj) in piece.phi.data.0[..K].iter().zip(&x[..K]) {
+        for i in 0..N {
+            end[i] += column[i] * xj;
         }
     }
-    // The symmetric form, each pair once, the rows of the state's zero
-    // entries skipped (fixed bounds: no index checks).
+    // The symmetric form, each pair once.
     let form = |g: &Mat| {
         let g = &g.data.0;
         let mut sum = 0.0;
-        for i in 0..N {
-            if x[i] != 0.0 {
-                let mut off = 0.0;
-                for j in i + 1..N {
-                    off += g[i][j] * x[j];
-                }
-                sum += x[i] * (g[i][i] * x[i] + 2.0 * off);
+        for i in 0..K {
+            let mut off = 0.0;
+            for j in i + 1..K {
+                off += g[i][j] * x[j];
             }
+            sum += x[i] * (g[i][i] * x[i] + 2.0 * off);
         }
         sum
     };
+    let coil = c.l_coil > 0.0;
     let i2 = if coil { form(&piece.g_i) } else { 0.0 };
-    let vi = if vi { form(&piece.g_vi) } else { 0.0 };
+    let vi = if coil && c.power_flow { form(&piece.g_vi) } else { 0.0 };
     (vector(end), [form(&piece.g_v), i2, form(&piece.g_in), vi])
 }
 
