@@ -82,6 +82,15 @@ fn main() {
             },
         ),
         (
+            // R / L = 5e4 / s: too stiff for a few Taylor expansions.
+            "coil 0.01 H, bridge",
+            Extensions {
+                l_coil: 0.01,
+                load_type: 1,
+                ..off
+            },
+        ),
+        (
             // The realistic study's stops and battery
             // (python/ehsa_fmu/study/realistic.py: BATTERY).
             "study: stops, battery",

@@ -293,6 +293,8 @@ struct Coefficients {
     l_coil: f64,
     w: f64,
     amplitude: f64,
+    /// [`ExtendedHarvester::max_step`].
+    longest_step: f64,
 }
 
 /// The extended BS-EHSA with its state, integrated regime by regime.
@@ -376,6 +378,8 @@ type Key = (Regime, u64, u64);
 /// the rest of a step after a scan) for each regime a run visits, a few
 /// dozen with every extension on.
 const CACHE_CAPACITY: usize = 64;
+/// How many of the slots found last are tried first.
+const RECENT: usize = 4;
 
 /// The recurring pieces, replaced round-robin once full. Its storage is
 /// taken once, at the first piece (or the first copy into it), for the full
@@ -390,8 +394,9 @@ struct PieceCache {
     keys: Vec<Key>,
     pieces: Vec<Piece>,
     next: usize,
-    /// The slot found last: from step to step, the same piece recurs.
-    last: usize,
+    /// The slots found last, the latest first: from step to step the same
+    /// few pieces recur (a step, or on a stop a scan and the rest).
+    recent: [usize; RECENT],
     /// The regimes visited last with what depends on each alone (a run
     /// alternates between a few), replaced round-robin, and the one stepped
     /// last.
@@ -442,7 +447,7 @@ impl Clone for PieceCache {
             self.pieces.clone_from(&source.pieces);
             self.regimes.clone_from(&source.regimes);
         }
-        (self.next, self.last) = (source.next, source.last);
+        (self.next, self.recent) = (source.next, source.recent);
         (self.next_regime, self.current) = (source.next_regime, source.current);
         self.coefficients = source.coefficients;
     }
@@ -458,12 +463,23 @@ impl PieceCache {
     }
 
     fn find(&mut self, key: &Key) -> Option<usize> {
-        if self.keys.get(self.last) == Some(key) {
-            return Some(self.last);
+        if self.keys.get(self.recent[0]) == Some(key) {
+            return Some(self.recent[0]);
+        }
+        if let Some(i) = self.recent.iter().position(|&slot| self.keys.get(slot) == Some(key)) {
+            let slot = self.recent[i];
+            self.recent.copy_within(..i, 1);
+            self.recent[0] = slot;
+            return Some(slot);
         }
         let slot = self.keys.iter().position(|k| k == key)?;
-        self.last = slot;
+        self.remember(slot);
         Some(slot)
+    }
+
+    fn remember(&mut self, slot: usize) {
+        self.recent.copy_within(..RECENT - 1, 1);
+        self.recent[0] = slot;
     }
 
     /// The slot `piece` is stored in under `key`.
@@ -479,7 +495,7 @@ impl PieceCache {
             self.next = (slot + 1) % CACHE_CAPACITY;
             slot
         };
-        self.last = slot;
+        self.remember(slot);
         slot
     }
 
@@ -618,6 +634,16 @@ impl ExtendedHarvester {
         h
     }
 
+    /// The coefficients the last step kept, if made for this load; for the
+    /// stepper only, whose cache takes the parameters as fixed (a model's
+    /// derivatives move them in place and ask [`Self::coefficients`]).
+    fn kept_coefficients(&self) -> Option<&Coefficients> {
+        match &self.cache.coefficients {
+            Some((r_load, c)) if *r_load == self.r_load.to_bits() => Some(c),
+            _ => None,
+        }
+    }
+
     fn coefficients(&self) -> Coefficients {
         let p = &self.params;
         let g = p.k_g * p.eta_g * p.shaft_speed_per_velocity();
@@ -638,6 +664,8 @@ impl ExtendedHarvester {
         } else {
             (p.equivalent_mass(), g)
         };
+        let w = p.excitation_pulsation();
+        let rate = ((p.k + self.ext.k_stop) / m_eq).sqrt().max(w).max(1e-3);
         Coefficients {
             m: p.m,
             m_eq,
@@ -652,8 +680,10 @@ impl ExtendedHarvester {
             r_circuit,
             threshold,
             l_coil: self.ext.l_coil,
-            w: p.excitation_pulsation(),
+            w,
             amplitude: p.amplitude,
+            // A tenth of the stepper's piece budget, for the switches.
+            longest_step: 1e5 * 0.05 / rate,
         }
     }
 
@@ -1025,11 +1055,8 @@ impl ExtendedHarvester {
     /// bounded, and a piece is at most a twentieth of a radian of the fastest
     /// oscillation (the stroke on its stiffest stop, or the excitation).
     pub fn max_step(&self) -> f64 {
-        let c = self.coefficients();
-        let stiffness = c.k + self.ext.k_stop;
-        let rate = (stiffness / c.m_eq).sqrt().max(c.w).max(1e-3);
-        // A tenth of the stepper's piece budget, for the switches.
-        1e5 * 0.05 / rate
+        self.kept_coefficients()
+            .map_or_else(|| self.coefficients().longest_step, |c| c.longest_step)
     }
 
     /// Classifies the regime afresh from the state and inputs (before the
@@ -1268,9 +1295,111 @@ impl ExtendedHarvester {
         });
     }
 
-    /// The piece of the cached regime by exponentials, for regimes too stiff
-    /// for [`march`]: Van Loan's moments, and Newton's method on `exp(M t)`
-    /// for a switch; `known`, a cached piece's end state and integrals.
+    /// The piece of the cached regime for regimes too stiff for [`march`]
+    /// (the coil's `R / L` into the resistor): cached exponentials of the
+    /// lengths `scan / 2^k` (the rungs, which recur from piece to piece),
+    /// the largest first, down to a rest that [`march`] takes in at most
+    /// [`MAX_SUBINTERVALS`] sub-intervals. An exit that holds at a rung's end
+    /// crossed within it (the scan's premise): the rung is then halved, its
+    /// halves' rungs applied in turn, down to that length, and [`march`]
+    /// locates the crossing there. `None` for a matrix that is not finite.
+    fn ladder(&mut self, c: &Coefficients, xi: &Vec10, length: f64) -> Option<Outcome> {
+        let (regime, unit, norm) = {
+            let d = self.cache.regime();
+            (d.regime, d.scan, d.norm)
+        };
+        let reach = TAYLOR_REACH * MAX_SUBINTERVALS as f64 / norm;
+        if !reach.is_finite() {
+            return None;
+        }
+        let (mut x, mut done, mut total) = (*xi, 0.0, [0.0; 4]);
+        let add = |total: &mut [f64; 4], part: [f64; 4]| {
+            for (t, p) in total.iter_mut().zip(part) {
+                *t += p;
+            }
+        };
+        let mut rung = unit;
+        while length - done > reach {
+            if length - done >= rung {
+                let slot = self.piece(c, regime, rung);
+                let (mut end, integrals) = apply(self.cache.piece(slot), c, &x);
+                let crossed = |end: &Vec10, d: &RegimeData| d.exits.iter().any(|(_, g)| row_dot(g, end) > 0.0);
+                if !crossed(&end, self.cache.regime()) {
+                    add(&mut total, integrals);
+                    (x, done) = (end, done + rung);
+                } else {
+                    // Halved down to march's reach: the crossing is in the
+                    // first half whose end an exit holds at.
+                    while rung > reach {
+                        rung *= 0.5;
+                        let slot = self.piece(c, regime, rung);
+                        let (mid, integrals) = apply(self.cache.piece(slot), c, &x);
+                        if crossed(&mid, self.cache.regime()) {
+                            end = mid;
+                        } else {
+                            add(&mut total, integrals);
+                            (x, done) = (mid, done + rung);
+                        }
+                    }
+                    let outcome = march(self.cache.regime(), c, &x, rung, Some(&end))?;
+                    return Some(match outcome {
+                        Outcome::Exit {
+                            exit,
+                            tau,
+                            at,
+                            integrals,
+                        } => {
+                            add(&mut total, integrals);
+                            Outcome::Exit {
+                                exit,
+                                tau: done + tau,
+                                at,
+                                integrals: total,
+                            }
+                        }
+                        // Not reached: `end`, where an exit holds, ends it.
+                        Outcome::Through { end, integrals } => {
+                            add(&mut total, integrals);
+                            Outcome::Through { end, integrals: total }
+                        }
+                    });
+                }
+            }
+            rung *= 0.5;
+        }
+        let rest = length - done;
+        if rest <= 0.0 {
+            return Some(Outcome::Through {
+                end: x,
+                integrals: total,
+            });
+        }
+        Some(match march(self.cache.regime(), c, &x, rest, None)? {
+            Outcome::Exit {
+                exit,
+                tau,
+                at,
+                integrals,
+            } => {
+                add(&mut total, integrals);
+                Outcome::Exit {
+                    exit,
+                    tau: done + tau,
+                    at,
+                    integrals: total,
+                }
+            }
+            Outcome::Through { end, integrals } => {
+                add(&mut total, integrals);
+                Outcome::Through { end, integrals: total }
+            }
+        })
+    }
+
+    /// The piece of the cached regime by exponentials (Van Loan's moments,
+    /// and Newton's method on `exp(M t)` for a switch): where [`Self::ladder`]
+    /// cannot go (a matrix that is not finite), and the tests' reference;
+    /// `known`, a cached piece's end state and integrals.
     fn exponential_piece(
         &self,
         c: &Coefficients,
@@ -1310,9 +1439,9 @@ impl ExtendedHarvester {
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
     /// along its polynomial, the base velocity with it.
     pub fn step(&mut self, h: f64) {
-        let c = match self.cache.coefficients {
-            Some((r_load, c)) if r_load == self.r_load.to_bits() => c,
-            _ => {
+        let c = match self.kept_coefficients() {
+            Some(c) => *c,
+            None => {
                 let c = self.coefficients();
                 self.cache.coefficients = Some((self.r_load.to_bits(), c));
                 c
@@ -1338,11 +1467,20 @@ impl ExtendedHarvester {
                 if !d.exits.iter().any(|(_, g)| row_dot(g, &end) > 0.0) {
                     Outcome::Through { end, integrals }
                 } else {
-                    march(d, &c, &xi, length, Some(&end))
-                        .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals))))
+                    match march(d, &c, &xi, length, Some(&end)) {
+                        Some(outcome) => outcome,
+                        None => self
+                            .ladder(&c, &xi, length)
+                            .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals)))),
+                    }
                 }
             } else {
-                march(d, &c, &xi, length, None).unwrap_or_else(|| self.exponential_piece(&c, &xi, length, None))
+                match march(d, &c, &xi, length, None) {
+                    Some(outcome) => outcome,
+                    None => self
+                        .ladder(&c, &xi, length)
+                        .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, None)),
+                }
             };
             match outcome {
                 Outcome::Through { end, integrals } => {
@@ -1488,9 +1626,11 @@ fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
 /// loops the compiler unrolls, on plain arrays (nalgebra's iterators cost
 /// more than the arithmetic here).
 fn apply_leading<const K: usize>(piece: &Piece, c: &Coefficients, x: &[f64; N]) -> (Vec10, [f64; 4]) {
+    // From such a state the entries from `K` on stay zero (the external
+    // input's block does not depend on the others): rows below `K` only.
     let mut end = [0.0; N];
     for (column, &xj) in piece.phi.data.0[..K].iter().zip(&x[..K]) {
-        for i in 0..N {
+        for i in 0..K {
             end[i] += column[i] * xj;
         }
     }
@@ -2691,22 +2831,66 @@ mod tests {
             assert!(through > 1000 && exits > 10, "{ext:?}: {through} {exits}");
         }
         // The coil into the resistor through the bridge (R / L = 5e4 / s) is
-        // too stiff for a few expansions: those pieces take the exponentials.
+        // too stiff for a few expansions: those pieces take the ladder of
+        // cached exponentials down to an expansion, checked here against
+        // the exponentials alone (Van Loan from the state, Newton on
+        // exp(M t)) as above.
         let ext = Extensions {
             l_coil: 0.01,
             load_type: 1,
             ..Extensions::OFF
         };
         let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
-        let mut stiff = 0;
+        let (mut stiff, mut exits) = (0, 0);
         for _ in 0..500 {
             let c = h.coefficients();
             let xi = h.xi_with(&c);
             h.regime_data(&c, h.regime);
             let length = h.cache.regime().scan.min(1e-3);
-            stiff += usize::from(march(h.cache.regime(), &c, &xi, length, None).is_none());
+            if march(h.cache.regime(), &c, &xi, length, None).is_none() {
+                stiff += 1;
+                let s = scale(&xi);
+                let ladder = h.ladder(&c, &xi, length).expect("finite");
+                let exact = h.exponential_piece(&c, &xi, length, None);
+                let differ = |a: &[f64; 4], b: &[f64; 4]| {
+                    (0..3)
+                        .map(|k| (a[k] - b[k]).abs() / b[k].abs().max(1e-300))
+                        .fold(0.0, f64::max)
+                };
+                match (ladder, exact) {
+                    (Outcome::Through { end: a, integrals: ia }, Outcome::Through { end: b, integrals: ib }) => {
+                        assert!((a - b).amax() < 1e-13 * s, "{a} vs {b}");
+                        assert!(differ(&ia, &ib) < 1e-9, "{ia:?} vs {ib:?}");
+                    }
+                    (
+                        Outcome::Exit {
+                            exit: ea,
+                            tau: ta,
+                            at: a,
+                            integrals: ia,
+                        },
+                        Outcome::Exit {
+                            exit: eb,
+                            tau: tb,
+                            at: b,
+                            integrals: ib,
+                        },
+                    ) => {
+                        assert_eq!(format!("{ea:?}"), format!("{eb:?}"));
+                        assert!((ta - tb).abs() <= 2e-13, "{ta} vs {tb}");
+                        assert!((a - b).amax() < 1e-9 * s, "{a} vs {b}");
+                        assert!(differ(&ia, &ib) < 1e-7, "{ia:?} vs {ib:?}");
+                        exits += 1;
+                    }
+                    _ => panic!("one crossed, the other not"),
+                }
+            }
             h.step(1e-3);
         }
-        assert!(stiff > 100 && h.switches > 10, "{stiff} {}", h.switches);
+        assert!(
+            stiff > 100 && exits >= 5 && h.switches > 10,
+            "{stiff} {exits} {}",
+            h.switches
+        );
     }
 }
