@@ -21,7 +21,7 @@
 //! Measured, not asserted.
 //!
 //! With `-- --extensions`: whole 20-s runs with the opt-in extensions on, each
-//! case against the model with them off.
+//! case against the model with them off, the two run in turn.
 
 use fmu_framework::Model;
 use libc::{c_char, c_int, c_uint, c_void, size_t};
@@ -707,50 +707,62 @@ fn main() {
 }
 
 /// `-- --extensions`: whole 20-s runs at 1 ms with each extension case
-/// against the default model, best and median of 5.
+/// against the default model, the two taken in turn (the machine's speed
+/// drifts within seconds: a ratio of runs taken apart would show the drift),
+/// 15 times each: the best of each, and the median of the 15 ratios of a run
+/// to the one before it. `ONLY=<text>`: the cases whose names contain it.
 fn extensions() {
     let api = load_library();
     let (guid, _) = guid_and_p_avg();
     let callbacks = callbacks();
     let description = Description::of("modelDescription/modelDescription.xml");
     let whole_run = |values: &[(&str, f64)]| {
-        time_per_op(5, 1, || {
-            let fmu = Fmu::new(&api, &guid, &callbacks);
-            for &(name, value) in values {
-                let vr = description.vr(name);
-                let integer = <ballscrew_ehsa::ExportedModel as Model>::variables()
-                    .iter()
-                    .any(|v| v.name == name && v.ty() == fmu_framework::Type::Integer);
-                let status = if integer {
-                    unsafe { (api.set_integer)(fmu.c, &vr, 1, &(value as c_int)) }
-                } else {
-                    unsafe { (api.set_real)(fmu.c, &vr, 1, &value) }
-                };
-                check(status, name);
-            }
-            fmu.initialize();
-            fmu.run(0, STEPS);
-        })
+        let fmu = Fmu::new(&api, &guid, &callbacks);
+        for &(name, value) in values {
+            let vr = description.vr(name);
+            let integer = <ballscrew_ehsa::ExportedModel as Model>::variables()
+                .iter()
+                .any(|v| v.name == name && v.ty() == fmu_framework::Type::Integer);
+            let status = if integer {
+                unsafe { (api.set_integer)(fmu.c, &vr, 1, &(value as c_int)) }
+            } else {
+                unsafe { (api.set_real)(fmu.c, &vr, 1, &value) }
+            };
+            check(status, name);
+        }
+        fmu.initialize();
+        fmu.run(0, STEPS);
     };
-    let (linear, median) = whole_run(&[]);
-    println!(
-        "{:<52} best {:>9.3} ms  median {:>9.3} ms",
-        "extensions off",
-        linear * 1e-6,
-        median * 1e-6
-    );
     // And the configurations the conformance suite runs, as the model declares them.
     let declared = <ballscrew_ehsa::ExportedModel as Model>::CONFIGURATIONS
         .iter()
         .map(|c| (format!("conformance '{}'", c.name), c.values));
     let cases = EXTENSION_CASES.iter().map(|&(name, values)| (name.to_owned(), values));
-    for (name, values) in cases.chain(declared) {
-        let (best, median) = whole_run(values);
+    let only = std::env::var("ONLY").unwrap_or_default();
+    for (name, values) in cases.chain(declared).filter(|(name, _)| name.contains(only.as_str())) {
+        let (off, best, ratio) = interleaved(15, || whole_run(&[]), || whole_run(values));
         println!(
-            "{name:<52} best {:>9.3} ms  median {:>9.3} ms  {:>6.1}x off",
-            best * 1e-6,
-            median * 1e-6,
-            best / linear
+            "{name:<52} best {:>9.3} ms  {ratio:>6.1}x off (best {:.3} ms)",
+            best * 1e3,
+            off * 1e3
         );
     }
+}
+
+/// The best seconds of `a` and of `b`, run in turn `rounds` times (after
+/// one warm-up each), and the median ratio of a run of `b` to the run of `a`
+/// just before it.
+fn interleaved(rounds: usize, mut a: impl FnMut(), mut b: impl FnMut()) -> (f64, f64, f64) {
+    let time = |f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        f();
+        start.elapsed().as_secs_f64()
+    };
+    time(&mut a);
+    time(&mut b);
+    let pairs: Vec<(f64, f64)> = (0..rounds).map(|_| (time(&mut a), time(&mut b))).collect();
+    let best = |t: fn(&(f64, f64)) -> f64| pairs.iter().map(t).fold(f64::INFINITY, f64::min);
+    let mut ratios: Vec<f64> = pairs.iter().map(|(ta, tb)| tb / ta).collect();
+    ratios.sort_by(f64::total_cmp);
+    (best(|p| p.0), best(|p| p.1), ratios[rounds / 2])
 }

@@ -4,11 +4,12 @@
 //! cargo run --release -p ehsa_physics --example bench_extended [case]
 //! ```
 //!
-//! A 20-s run from rest at 1-ms steps, best and median of several repetitions,
-//! for the linear stepper (the paper's model, what the FMU runs with every
-//! extension off), the extended stepper with everything off, each extension
-//! alone, the realistic study's stops and battery, all together, and the
-//! power-flow efficiency model alone, behind the battery and with all; with
+//! A 20-s run from rest at 1-ms steps, run in turn with the same run of the
+//! linear stepper (the paper's model, what the FMU runs with every extension
+//! off) 15 times, the best of each and the median ratio of the pairs: the
+//! extended stepper with everything off, each extension alone, the realistic
+//! study's stops and battery, all together, and the power-flow efficiency
+//! model alone, behind the battery and with all; with
 //! an argument, the cases whose names contain it only (for a profiler:
 //! `valgrind --tool=callgrind` counts instructions, steadier than the time on
 //! a shared machine). The issue asks for at most 5x the linear model with the
@@ -20,37 +21,36 @@ use ehsa_physics::{Harvester, Inputs, Params};
 use std::hint::black_box;
 use std::time::Instant;
 
-const REPETITIONS: usize = 7;
+const ROUNDS: usize = 15;
 
-/// Best and median seconds of `f` over [`REPETITIONS`] runs.
-fn time(mut f: impl FnMut()) -> (f64, f64) {
-    let mut t: Vec<f64> = (0..REPETITIONS)
-        .map(|_| {
-            let start = Instant::now();
-            f();
-            start.elapsed().as_secs_f64()
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    (t[0], t[REPETITIONS / 2])
+/// The best seconds of `a` and of `b`, run in turn [`ROUNDS`] times (after
+/// one warm-up each: the machine's speed drifts within seconds, and a ratio
+/// of runs taken apart would show the drift), and the median ratio of a run
+/// of `b` to the run of `a` just before it.
+fn interleaved(mut a: impl FnMut(), mut b: impl FnMut()) -> (f64, f64, f64) {
+    let time = |f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        f();
+        start.elapsed().as_secs_f64()
+    };
+    time(&mut a);
+    time(&mut b);
+    let pairs: Vec<(f64, f64)> = (0..ROUNDS).map(|_| (time(&mut a), time(&mut b))).collect();
+    let best = |t: fn(&(f64, f64)) -> f64| pairs.iter().map(t).fold(f64::INFINITY, f64::min);
+    let mut ratios: Vec<f64> = pairs.iter().map(|(ta, tb)| tb / ta).collect();
+    ratios.sort_by(f64::total_cmp);
+    (best(|p| p.0), best(|p| p.1), ratios[ROUNDS / 2])
 }
 
 fn main() {
     let r_load = Inputs::PAPER.r_load;
-    let (best, median) = time(|| {
+    let linear = || {
         let mut h = Harvester::new(Params::PAPER, Inputs::PAPER, 0.0);
         for _ in 0..20_000 {
             h.step(1e-3);
         }
         black_box(h.z);
-    });
-    println!(
-        "{:<22} best {:>9.3} ms  median {:>9.3} ms",
-        "linear stepper",
-        best * 1e3,
-        median * 1e3
-    );
-    let linear = best;
+    };
     let off = Extensions::OFF;
     let cases = [
         ("extended, all off", off),
@@ -151,7 +151,7 @@ fn main() {
     let only = std::env::args().nth(1).unwrap_or_default();
     for (name, ext) in cases.into_iter().filter(|(name, _)| name.contains(only.as_str())) {
         let mut switches = 0;
-        let (best, median) = time(|| {
+        let (linear, best, ratio) = interleaved(linear, || {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, r_load, 0.0);
             for _ in 0..20_000 {
                 h.step(1e-3);
@@ -160,10 +160,9 @@ fn main() {
             black_box(h.z);
         });
         println!(
-            "{name:<22} best {:>9.3} ms  median {:>9.3} ms  {:>6.1}x linear  {switches} switches",
+            "{name:<22} best {:>7.3} ms  {ratio:>5.1}x linear (best {:.3} ms)  {switches} switches",
             best * 1e3,
-            median * 1e3,
-            best / linear
+            linear * 1e3
         );
     }
 }

@@ -27,6 +27,7 @@
 //! against the velocity.
 
 use super::Params;
+use crate::stepper::Phase;
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -316,11 +317,11 @@ pub struct ExtendedHarvester {
     pub energies: Energies,
     /// Regime switches since the start.
     pub switches: u64,
-    /// `(t, sin(w t), cos(w t))` carried from step to step, as the linear
-    /// stepper carries its phase: valid at `t` only (the time as last
-    /// stepped to; the time set otherwise takes `sin_cos` afresh). State,
-    /// not cache: a resumed FMU state continues on the same bits.
-    pub phase: (f64, f64, f64),
+    /// The excitation's phase at the time last stepped to, carried from
+    /// step to step as the linear stepper carries its (an importer's time a
+    /// few ulps off is turned to). State, not cache: a resumed FMU state
+    /// continues on the same bits.
+    pub phase: Option<Phase>,
     /// Derived data, rebuilt on demand: never serialized, and copied in
     /// place (no allocation) when an FMU state is taken or restored.
     #[serde(skip)]
@@ -625,11 +626,9 @@ impl ExtendedHarvester {
             },
             energies: Energies::default(),
             switches: 0,
-            phase: (f64::NAN, 0.0, 0.0),
+            phase: None,
             cache: PieceCache::default(),
         };
-        let (sin, cos) = (params.excitation_pulsation() * start_time).sin_cos();
-        h.phase = (start_time, sin, cos);
         h.regime = h.classify(&h.xi());
         h
     }
@@ -692,12 +691,7 @@ impl ExtendedHarvester {
     }
 
     fn xi_with(&self, c: &Coefficients) -> Vec10 {
-        let (at, sin, cos) = self.phase;
-        let (s, c) = if at.to_bits() == self.time.to_bits() {
-            (sin, cos)
-        } else {
-            (c.w * self.time).sin_cos()
-        };
+        let Phase { sin: s, cos: c, .. } = Phase::at(self.phase, c.w, self.time);
         let [a, a1, a2] = self.a_base;
         vector([self.z, self.v, s, c, 1.0, self.current, self.v_base, a, a1, a2])
     }
@@ -1513,7 +1507,11 @@ impl ExtendedHarvester {
             }
         }
         self.time += h;
-        self.phase = (self.time, xi[S], xi[C]);
+        self.phase = Some(Phase {
+            time: self.time,
+            sin: xi[S],
+            cos: xi[C],
+        });
         self.z = xi[Z];
         self.v = xi[V];
         self.current = xi[I];

@@ -147,6 +147,20 @@ pub struct Phase {
 }
 
 impl Phase {
+    /// The phase at `time` of pulsation `w`: the `carried` one if `time` is
+    /// within a few ulps of its, turned to `time` within [`NUDGE`], else
+    /// taken afresh.
+    pub(crate) fn at(carried: Option<Self>, w: f64, time: f64) -> Self {
+        match carried {
+            Some(p) if indistinguishable(time, p.time) => p,
+            Some(p) if (w * (time - p.time)).abs() <= NUDGE => p.nudged(w * (time - p.time), time),
+            _ => {
+                let (sin, cos) = (w * time).sin_cos();
+                Self { time, sin, cos }
+            }
+        }
+    }
+
     /// Turned by the small angle `a`, to second order: the third-order term
     /// `a^3 / 6` is below 2e-19 for the `|a| <= 1e-6` this is used for.
     fn nudged(self, a: f64, time: f64) -> Self {
@@ -314,14 +328,7 @@ impl Harvester {
     pub fn step(&mut self, h: f64) {
         let w = self.params.excitation_pulsation();
         let time = self.time;
-        let start = match self.phase {
-            Some(p) if indistinguishable(time, p.time) => p,
-            Some(p) if (w * (time - p.time)).abs() <= NUDGE => p.nudged(w * (time - p.time), time),
-            _ => {
-                let (sin, cos) = (w * time).sin_cos();
-                Phase { time, sin, cos }
-            }
-        };
+        let start = Phase::at(self.phase, w, time);
         let a = self.inputs.a_base;
         let [a1, a2] = self.input_rates.a_base;
         let xi = [self.z, self.v, start.sin, start.cos, a, a1, a2];
