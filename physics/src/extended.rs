@@ -183,6 +183,19 @@ pub struct Regime {
 }
 
 impl Regime {
+    /// The fields as the bytes of one word, for the cache's keys.
+    fn packed(&self) -> u64 {
+        let Self {
+            slide,
+            stop,
+            clipped,
+            conduct,
+            gear,
+            screw,
+        } = *self;
+        u64::from_le_bytes([slide as u8, stop as u8, u8::from(clipped), conduct as u8, gear as u8, screw as u8, 0, 0])
+    }
+
     /// The `mode` output: `slide + 2` (1 sliding down, 2 stuck, 3 sliding up),
     /// plus 10 times the stop (`stop + 2`, `+ 3` when clipped: 1 lower, 2
     /// free, 3 upper, 4 and 0 upper and lower clipped), plus 100 times
@@ -373,7 +386,7 @@ struct Piece {
 }
 
 /// A piece's key: its regime, its length and the load it was made for.
-type Key = (Regime, u64, u64);
+type Key = [u64; 3];
 
 /// How many recurring pieces are kept: a step length and a scan length (and
 /// the rest of a step after a scan) for each regime a run visits, a few
@@ -1227,7 +1240,7 @@ impl ExtendedHarvester {
     /// The cache slot of the piece of the cached regime's data (`regime`) of
     /// length `tau`, made if new.
     fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64) -> usize {
-        let key = (regime, tau.to_bits(), self.r_load.to_bits());
+        let key = [regime.packed(), tau.to_bits(), self.r_load.to_bits()];
         if let Some(slot) = self.cache.find(&key) {
             return slot;
         }
@@ -1726,6 +1739,17 @@ const RECIPROCALS: [f64; 2 * MAX_TERMS] = {
     }
     r
 };
+/// `a_k theta^k` for the first `n` coefficients.
+fn powers(a: &[f64; MAX_TERMS], theta: f64, n: usize) -> [f64; MAX_TERMS] {
+    let mut out = [0.0; MAX_TERMS];
+    let mut power = 1.0;
+    for (o, &ak) in out[..n].iter_mut().zip(a) {
+        *o = ak * power;
+        power *= theta;
+    }
+    out
+}
+
 /// Stiffer pieces (the coil's `R / L` into the resistor) than this many
 /// sub-intervals are left to the exponentials.
 const MAX_SUBINTERVALS: usize = 4;
@@ -1845,37 +1869,33 @@ impl Expansion {
     }
 
     /// `integral_0^(theta h) (a . xi)(b . xi) dt` from the coefficients of
-    /// both: `h sum_jk a_j b_k theta^(j+k+1) / (j+k+1)`.
+    /// both: `theta h sum_j a_j theta^j sum_k b_k theta^k / (j+k+1)`, each
+    /// inner sum a product of contiguous slices (which the compiler
+    /// vectorizes), the smallest terms first.
     fn product_integral(&self, a: &[f64; MAX_TERMS], b: &[f64; MAX_TERMS], theta: f64, h: f64) -> f64 {
         let n = self.len;
-        let mut conv = [0.0; 2 * MAX_TERMS];
-        for j in 0..n {
-            for k in 0..n {
-                conv[j + k] += a[j] * b[k];
-            }
+        let (a, b) = (powers(a, theta, n), powers(b, theta, n));
+        let mut sum = 0.0;
+        for j in (0..n).rev() {
+            let inner: f64 = b[..n].iter().zip(&RECIPROCALS[j..j + n]).rev().map(|(b, r)| b * r).sum();
+            sum += a[j] * inner;
         }
-        Self::integrate(&conv[..2 * n - 1], theta, h)
+        sum * theta * h
     }
 
     /// As [`Expansion::product_integral`] with `b = a`: each pair once.
     fn square_integral(&self, a: &[f64; MAX_TERMS], theta: f64, h: f64) -> f64 {
         let n = self.len;
-        let mut conv = [0.0; 2 * MAX_TERMS];
-        for j in 0..n {
-            conv[2 * j] += a[j] * a[j];
-            let twice = 2.0 * a[j];
-            for k in j + 1..n {
-                conv[j + k] += twice * a[k];
-            }
-        }
-        Self::integrate(&conv[..2 * n - 1], theta, h)
-    }
-
-    /// `h sum_d conv_d theta^(d+1) / (d+1)`, by Horner's rule.
-    fn integrate(conv: &[f64], theta: f64, h: f64) -> f64 {
+        let a = powers(a, theta, n);
         let mut sum = 0.0;
-        for (d, c) in conv.iter().enumerate().rev() {
-            sum = sum * theta + c * RECIPROCALS[d];
+        for j in (0..n).rev() {
+            let off: f64 = a[j + 1..n]
+                .iter()
+                .zip(&RECIPROCALS[2 * j + 1..j + n])
+                .rev()
+                .map(|(a, r)| a * r)
+                .sum();
+            sum += a[j] * (a[j] * RECIPROCALS[2 * j] + 2.0 * off);
         }
         sum * theta * h
     }
