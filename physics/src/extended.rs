@@ -17,8 +17,8 @@
 //! k!`, truncated below 1e-17 of the state in the balanced norm of `M`): the
 //! exit is then a scalar polynomial, and every energy, a product of two rows
 //! with the state, the integral of a product of two polynomials. Regimes too
-//! stiff for a few expansions (a coil's `R / L` into the resistor) keep the
-//! exponentials.
+//! stiff for a few expansions (a coil's `R / L` into the resistor) take
+//! cached exponentials of halved lengths down to where an expansion reaches.
 //!
 //! With a coil inductance the current is a state of `xi` too. With the
 //! power-flow efficiency model each direction of the power through the
@@ -193,7 +193,16 @@ impl Regime {
             gear,
             screw,
         } = *self;
-        u64::from_le_bytes([slide as u8, stop as u8, u8::from(clipped), conduct as u8, gear as u8, screw as u8, 0, 0])
+        u64::from_le_bytes([
+            slide as u8,
+            stop as u8,
+            u8::from(clipped),
+            conduct as u8,
+            gear as u8,
+            screw as u8,
+            0,
+            0,
+        ])
     }
 
     /// The `mode` output: `slide + 2` (1 sliding down, 2 stuck, 3 sliding up),
@@ -1877,7 +1886,12 @@ impl Expansion {
         let (a, b) = (powers(a, theta, n), powers(b, theta, n));
         let mut sum = 0.0;
         for j in (0..n).rev() {
-            let inner: f64 = b[..n].iter().zip(&RECIPROCALS[j..j + n]).rev().map(|(b, r)| b * r).sum();
+            let inner: f64 = b[..n]
+                .iter()
+                .zip(&RECIPROCALS[j..j + n])
+                .rev()
+                .map(|(b, r)| b * r)
+                .sum();
             sum += a[j] * inner;
         }
         sum * theta * h
