@@ -1329,11 +1329,6 @@ impl ExtendedHarvester {
             return None;
         }
         let (mut x, mut done, mut total) = (*xi, 0.0, [0.0; 4]);
-        let add = |total: &mut [f64; 4], part: [f64; 4]| {
-            for (t, p) in total.iter_mut().zip(part) {
-                *t += p;
-            }
-        };
         let mut rung = unit;
         while length - done > reach {
             if length - done >= rung {
@@ -1358,27 +1353,7 @@ impl ExtendedHarvester {
                         }
                     }
                     let outcome = march(self.cache.regime(), c, &x, rung, Some(&end))?;
-                    return Some(match outcome {
-                        Outcome::Exit {
-                            exit,
-                            tau,
-                            at,
-                            integrals,
-                        } => {
-                            add(&mut total, integrals);
-                            Outcome::Exit {
-                                exit,
-                                tau: done + tau,
-                                at,
-                                integrals: total,
-                            }
-                        }
-                        // Not reached: `end`, where an exit holds, ends it.
-                        Outcome::Through { end, integrals } => {
-                            add(&mut total, integrals);
-                            Outcome::Through { end, integrals: total }
-                        }
-                    });
+                    return Some(outcome.after(done, total));
                 }
             }
             rung *= 0.5;
@@ -1390,26 +1365,7 @@ impl ExtendedHarvester {
                 integrals: total,
             });
         }
-        Some(match march(self.cache.regime(), c, &x, rest, None)? {
-            Outcome::Exit {
-                exit,
-                tau,
-                at,
-                integrals,
-            } => {
-                add(&mut total, integrals);
-                Outcome::Exit {
-                    exit,
-                    tau: done + tau,
-                    at,
-                    integrals: total,
-                }
-            }
-            Outcome::Through { end, integrals } => {
-                add(&mut total, integrals);
-                Outcome::Through { end, integrals: total }
-            }
-        })
+        Some(march(self.cache.regime(), c, &x, rest, None)?.after(done, total))
     }
 
     /// The piece of the cached regime by exponentials (Van Loan's moments,
@@ -2009,6 +1965,13 @@ fn bracket(g0: f64, g1: f64, width: f64, mut value: impl FnMut(f64) -> f64, rate
     hi
 }
 
+/// Adds a piece's integrals to those before it.
+fn add(total: &mut [f64; 4], part: [f64; 4]) {
+    for (t, p) in total.iter_mut().zip(part) {
+        *t += p;
+    }
+}
+
 /// How a piece ended: through to its length, or at an exit.
 enum Outcome {
     Through {
@@ -2021,6 +1984,33 @@ enum Outcome {
         at: Vec10,
         integrals: [f64; 4],
     },
+}
+
+impl Outcome {
+    /// This piece's outcome as the end of a longer one, which had covered
+    /// `done` seconds and integrals `before` when this piece began.
+    fn after(self, done: f64, mut before: [f64; 4]) -> Self {
+        match self {
+            Self::Through { end, integrals } => {
+                add(&mut before, integrals);
+                Self::Through { end, integrals: before }
+            }
+            Self::Exit {
+                exit,
+                tau,
+                at,
+                integrals,
+            } => {
+                add(&mut before, integrals);
+                Self::Exit {
+                    exit,
+                    tau: done + tau,
+                    at,
+                    integrals: before,
+                }
+            }
+        }
+    }
 }
 
 /// The piece of length `length` from `xi` in `d`'s regime by Taylor
@@ -2061,10 +2051,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
             })
             .min_by(|a, b| a.1.total_cmp(&b.1));
         if let Some((exit, theta, at)) = switch {
-            let part = e.integrals(d, c, theta, h);
-            for (t, p) in total.iter_mut().zip(part) {
-                *t += p;
-            }
+            add(&mut total, e.integrals(d, c, theta, h));
             let tau = if theta == 1.0 && j + 1 == count {
                 length
             } else {
@@ -2077,10 +2064,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
                 integrals: total,
             });
         }
-        let part = e.integrals(d, c, 1.0, h);
-        for (t, p) in total.iter_mut().zip(part) {
-            *t += p;
-        }
+        add(&mut total, e.integrals(d, c, 1.0, h));
         x = x_end;
     }
     Some(Outcome::Through {
