@@ -383,16 +383,31 @@ impl Clone for ExtendedHarvester {
     }
 }
 
-/// One piece of a regime: its exponential and Gram matrices.
+/// One piece of a regime: its exponential and its Gram matrices' forms.
 #[derive(Clone, Copy, Debug)]
 struct Piece {
-    phi: Mat,
-    g_v: Mat,
-    g_i: Mat,
-    g_in: Mat,
-    /// `integral z' I` (efficiency model 1 with an inductance; else zero).
-    g_vi: Mat,
+    /// `exp(M tau)` by columns.
+    phi: [[f64; N]; N],
+    /// The Gram matrices as weights of the products `x_i x_j`, `i <= j`, in
+    /// [`pair`] order (off the diagonal both triangles' entries), one lane
+    /// per integral in [`LANES`] order: a form is then a sum over the pairs
+    /// with every lane at once, which the compiler vectorizes.
+    forms: [[f64; 4]; PAIRS],
 }
+
+/// The pairs `(i, j)`, `i <= j`, of the state's entries.
+const PAIRS: usize = N * (N + 1) / 2;
+
+/// A pair's place, column by column: the pairs of the first `k` entries
+/// come first, `k (k + 1) / 2` of them.
+const fn pair(i: usize, j: usize) -> usize {
+    j * (j + 1) / 2 + i
+}
+
+/// Which integral of [`ExtendedHarvester::integrals`] each lane of
+/// [`Piece::forms`] holds: the two every regime takes first (`v^2`, the
+/// base's power), then the coil's (`I^2`, `z' I`).
+const LANES: [usize; 4] = [0, 2, 1, 3];
 
 /// A piece's key: its regime, its length and the load it was made for.
 type Key = [u64; 3];
@@ -1261,32 +1276,26 @@ impl ExtendedHarvester {
     #[inline(never)]
     fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key) -> usize {
         let m = self.cache.regime().matrix;
-        let [q_v, q_i, q_in, q_vi] = self.forms(c, regime);
-        // Symmetric to the last bit: the form reads one triangle.
-        let gram = |q: &Mat| {
-            let g = van_loan(&m, q, tau).1;
-            (g + g.transpose()) * 0.5
-        };
-        let (phi, g_v) = van_loan(&m, &q_v, tau);
-        let g_v = (g_v + g_v.transpose()) * 0.5;
-        let g_i = if c.l_coil > 0.0 { gram(&q_i) } else { Mat::zeros() };
-        let g_in = gram(&q_in);
-        // The transmission's loss takes `integral v I` of the current state.
-        let g_vi = if c.l_coil > 0.0 && c.power_flow {
-            gram(&q_vi)
-        } else {
-            Mat::zeros()
-        };
-        self.cache.insert(
-            key,
-            Piece {
-                phi,
-                g_v,
-                g_i,
-                g_in,
-                g_vi,
-            },
-        )
+        let qs = self.forms(c, regime);
+        let (phi, g_v) = van_loan(&m, &qs[0], tau);
+        let mut grams = [g_v, Mat::zeros(), Mat::zeros(), Mat::zeros()];
+        // The coil's integrals with a coil only; `z' I` for the power flow's loss.
+        let wanted = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+        for k in 1..4 {
+            if wanted[k] {
+                grams[k] = van_loan(&m, &qs[k], tau).1;
+            }
+        }
+        let mut forms = [[0.0; 4]; PAIRS];
+        for j in 0..N {
+            for i in 0..=j {
+                for (lane, &k) in LANES.iter().enumerate() {
+                    let g = &grams[k];
+                    forms[pair(i, j)][lane] = if i == j { g[(i, i)] } else { g[(i, j)] + g[(j, i)] };
+                }
+            }
+        }
+        self.cache.insert(key, Piece { phi: phi.data.0, forms })
     }
 
     /// Makes the cache's regime data `regime`'s, unless it is already.
@@ -1586,47 +1595,55 @@ impl ExtendedHarvester {
 
 /// The end state and the integrals (as [`ExtendedHarvester::integrals`]) of
 /// a cached piece from `xi`: `phi xi` and the Gram matrices' forms,
-/// skipping the external input's entries when it is zero and the Gram
-/// matrices that are zero (no coil, or no power flow).
+/// skipping the entries that are zero and stay so (the external input's;
+/// without a coil, the current's) and the coil's forms without a coil.
 /// Every piece is applied here, cached or rebuilt alike: the same bits.
 fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
     let x = &xi.data.0[0];
-    if x[LEAD..].iter().all(|&xj| xj == 0.0) {
-        apply_leading::<LEAD>(piece, c, x)
-    } else {
-        apply_leading::<N>(piece, c, x)
+    let coil = c.l_coil > 0.0;
+    let external = x[LEAD..].iter().any(|&xj| xj != 0.0);
+    match (external, coil) {
+        // Without a coil the current's row of the matrix is zero: from 0 it
+        // stays 0, and rows up to `LEAD` keep the vectors' pairs whole.
+        (false, false) if x[I] == 0.0 => apply_leading::<I, LEAD, 2>(piece, x),
+        (false, false) => apply_leading::<LEAD, LEAD, 2>(piece, x),
+        (false, true) => apply_leading::<LEAD, LEAD, 4>(piece, x),
+        (true, false) => apply_leading::<N, N, 2>(piece, x),
+        (true, true) => apply_leading::<N, N, 4>(piece, x),
     }
 }
 
-/// [`apply`] to a state whose entries from `K` on are zero: fixed-length
-/// loops the compiler unrolls, on plain arrays (nalgebra's iterators cost
-/// more than the arithmetic here).
-fn apply_leading<const K: usize>(piece: &Piece, c: &Coefficients, x: &[f64; N]) -> (Vec10, [f64; 4]) {
-    // From such a state the entries from `K` on stay zero (the external
-    // input's block does not depend on the others): rows below `K` only.
+/// [`apply`] to a state whose entries from `COLUMNS` on are zero, for the
+/// rows below `ROWS` (from such a state the others stay zero: the external
+/// input's block does not depend on the rest) and the first `L` lanes of
+/// the forms: fixed-length loops on plain arrays, which the compiler
+/// unrolls and vectorizes (nalgebra's iterators cost more than the
+/// arithmetic here).
+fn apply_leading<const COLUMNS: usize, const ROWS: usize, const L: usize>(
+    piece: &Piece,
+    x: &[f64; N],
+) -> (Vec10, [f64; 4]) {
     let mut end = [0.0; N];
-    for (column, &xj) in piece.phi.data.0[..K].iter().zip(&x[..K]) {
-        for i in 0..K {
+    for (column, &xj) in piece.phi[..COLUMNS].iter().zip(&x[..COLUMNS]) {
+        for i in 0..ROWS {
             end[i] += column[i] * xj;
         }
     }
-    // The symmetric form, each pair once.
-    let form = |g: &Mat| {
-        let g = &g.data.0;
-        let mut sum = 0.0;
-        for i in 0..K {
-            let mut off = 0.0;
-            for j in i + 1..K {
-                off += g[i][j] * x[j];
+    let mut sums = [0.0; L];
+    for j in 0..COLUMNS {
+        for i in 0..=j {
+            let product = x[i] * x[j];
+            let weights = &piece.forms[pair(i, j)];
+            for lane in 0..L {
+                sums[lane] += weights[lane] * product;
             }
-            sum += x[i] * (g[i][i] * x[i] + 2.0 * off);
         }
-        sum
-    };
-    let coil = c.l_coil > 0.0;
-    let i2 = if coil { form(&piece.g_i) } else { 0.0 };
-    let vi = if coil && c.power_flow { form(&piece.g_vi) } else { 0.0 };
-    (vector(end), [form(&piece.g_v), i2, form(&piece.g_in), vi])
+    }
+    let mut integrals = [0.0; 4];
+    for (lane, &sum) in sums.iter().enumerate() {
+        integrals[LANES[lane]] = sum;
+    }
+    (vector(end), integrals)
 }
 
 /// The state from its entries, in place (nalgebra's conversions copy
