@@ -460,10 +460,6 @@ struct RegimeData {
     norm: f64,
     exits: Exits,
     scan: f64,
-    /// The body's acceleration and the base's velocity as rows: the base's
-    /// power is `m` times their product.
-    body_acc: Row,
-    base_vel: Row,
 }
 
 impl Clone for PieceCache {
@@ -1315,8 +1311,6 @@ impl ExtendedHarvester {
             norm: balanced_norm(&matrix),
             exits,
             scan: scan_length(&matrix),
-            body_acc: self.acceleration(c, regime) + Self::base_acceleration(c),
-            base_vel: Self::base_velocity(c),
         });
     }
 
@@ -1888,11 +1882,12 @@ impl Expansion {
     }
 
     /// The integrals of [`ExtendedHarvester::integrals`] up to `theta`.
-    fn integrals(&self, d: &RegimeData, c: &Coefficients, theta: f64, h: f64) -> [f64; 4] {
+    fn integrals(&self, c: &Coefficients, theta: f64, h: f64) -> [f64; 4] {
         let coil = c.l_coil > 0.0;
+        let n = self.len;
         let component = |k: usize| {
             let mut a = [0.0; MAX_TERMS];
-            for (ak, p) in a.iter_mut().zip(&self.p[..self.len]) {
+            for (ak, p) in a.iter_mut().zip(&self.p[..n]) {
                 *ak = p[k];
             }
             a
@@ -1901,7 +1896,18 @@ impl Expansion {
         let i = if coil { component(I) } else { [0.0; MAX_TERMS] };
         let v2 = self.square_integral(&v, theta, h);
         let i2 = if coil { self.square_integral(&i, theta, h) } else { 0.0 };
-        let e_in = c.m * self.product_integral(&self.along(&d.body_acc), &self.along(&d.base_vel), theta, h);
+        // The base's power `m x_body'' y'` with the body's acceleration the
+        // rate of its velocity `z' + y'` (the regime's row of z'' is the
+        // matrix's): the series of two entries and of their rate, not of
+        // rows across the state.
+        let (mut base, mut body_rate) = ([0.0; MAX_TERMS], [0.0; MAX_TERMS]);
+        for (b, p) in base.iter_mut().zip(&self.p[..n]) {
+            *b = c.amplitude * c.w * p[C] + p[YV];
+        }
+        for k in 1..n {
+            body_rate[k - 1] = k as f64 * (v[k] + base[k]) / h;
+        }
+        let e_in = c.m * self.product_integral(&body_rate, &base, theta, h);
         let vi = if coil && c.power_flow {
             self.product_integral(&v, &i, theta, h)
         } else {
@@ -2068,7 +2074,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
             })
             .min_by(|a, b| a.1.total_cmp(&b.1));
         if let Some((exit, theta, at)) = switch {
-            add(&mut total, e.integrals(d, c, theta, h));
+            add(&mut total, e.integrals(c, theta, h));
             let tau = if theta == 1.0 && j + 1 == count {
                 length
             } else {
@@ -2081,7 +2087,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
                 integrals: total,
             });
         }
-        add(&mut total, e.integrals(d, c, 1.0, h));
+        add(&mut total, e.integrals(c, 1.0, h));
         x = x_end;
     }
     Some(Outcome::Through {
