@@ -521,7 +521,7 @@ fn guid_and_p_avg() -> (CString, u32) {
 /// The extension cases timed as whole 20-s runs: those of
 /// physics/examples/bench_extended.rs (`load_type` and `efficiency_model`
 /// set as Integers, as the table declares them).
-const EXTENSION_CASES: [(&str, &[(&str, f64)]); 6] = [
+const EXTENSION_CASES: [(&str, &[(&str, f64)]); 8] = [
     ("viscous c_v = 50", &[("c_v", 50.0)]),
     ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
     (
@@ -530,6 +530,28 @@ const EXTENSION_CASES: [(&str, &[(&str, f64)]); 6] = [
     ),
     ("12 V battery", &[("load_type", 2.0)]),
     ("coil 0.01 H, battery", &[("L_coil", 0.01), ("load_type", 2.0)]),
+    (
+        "study: stops, battery",
+        &[
+            ("stroke_max", 0.05),
+            ("k_stop", 1e6),
+            ("c_stop", 2000.0),
+            ("load_type", 2.0),
+        ],
+    ),
+    (
+        "all, +-50 mm stroke",
+        &[
+            ("F_c", 300.0),
+            ("F_s", 400.0),
+            ("c_v", 50.0),
+            ("stroke_max", 0.05),
+            ("k_stop", 1e6),
+            ("c_stop", 2000.0),
+            ("load_type", 2.0),
+            ("L_coil", 0.01),
+        ],
+    ),
     (
         "all together",
         &[

@@ -103,6 +103,23 @@ fn main() {
             },
         ),
         (
+            // Every extension but the power flow, with the study's stops.
+            "all, +-50 mm stroke",
+            Extensions {
+                f_c: 300.0,
+                f_s: 400.0,
+                c_v: 50.0,
+                stroke_max: 0.05,
+                k_stop: 1e6,
+                c_stop: 2000.0,
+                load_type: 2,
+                l_coil: 0.01,
+                ..off
+            },
+        ),
+        (
+            // Stops at +-1.5 mm, which the rod reaches at every reversal: a
+            // switch every 10 ms, stick, slip, stops and bridge in turn.
             "all together",
             Extensions {
                 f_c: 300.0,

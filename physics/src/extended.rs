@@ -393,6 +393,9 @@ struct Piece {
     /// per integral in [`LANES`] order: a form is then a sum over the pairs
     /// with every lane at once, which the compiler vectorizes.
     forms: [[f64; 4]; PAIRS],
+    /// The current is a state that moves (a coil, the bridge conducting):
+    /// else from 0 it stays 0.
+    current_moves: bool,
 }
 
 /// The pairs `(i, j)`, `i <= j`, of the state's entries.
@@ -1291,7 +1294,15 @@ impl ExtendedHarvester {
                 }
             }
         }
-        self.cache.insert(key, Piece { phi: phi.data.0, forms })
+        let current_moves = c.l_coil > 0.0 && regime.conduct != 0;
+        self.cache.insert(
+            key,
+            Piece {
+                phi: phi.data.0,
+                forms,
+                current_moves,
+            },
+        )
     }
 
     /// Makes the cache's regime data `regime`'s, unless it is already.
@@ -1590,20 +1601,23 @@ impl ExtendedHarvester {
 /// The end state and the integrals (as [`ExtendedHarvester::integrals`]) of
 /// a cached piece from `xi`: `phi xi` and the Gram matrices' forms,
 /// skipping the entries that are zero and stay so (the external input's;
-/// without a coil, the current's) and the coil's forms without a coil.
+/// the current's without a coil or while the bridge blocks) and the coil's
+/// forms where there is no current.
 /// Every piece is applied here, cached or rebuilt alike: the same bits.
 fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
     let x = &xi.data.0[0];
-    let coil = c.l_coil > 0.0;
     let external = x[LEAD..].iter().any(|&xj| xj != 0.0);
-    match (external, coil) {
-        // Without a coil the current's row of the matrix is zero: from 0 it
-        // stays 0, and rows up to `LEAD` keep the vectors' pairs whole.
-        (false, false) if x[I] == 0.0 => apply_leading::<I, LEAD, 2>(piece, x),
-        (false, false) => apply_leading::<LEAD, LEAD, 2>(piece, x),
-        (false, true) => apply_leading::<LEAD, LEAD, 4>(piece, x),
-        (true, false) => apply_leading::<N, N, 2>(piece, x),
-        (true, true) => apply_leading::<N, N, 4>(piece, x),
+    // The current's row of the matrix is zero: from 0 it stays 0, and rows
+    // up to `LEAD` keep the vectors' pairs whole.
+    let no_current = x[I] == 0.0 && !piece.current_moves;
+    // Without a coil the current's integrals are the rod's (`accumulate`).
+    let coil_forms = c.l_coil > 0.0 && !no_current;
+    match (external, no_current, coil_forms) {
+        (false, true, _) => apply_leading::<I, LEAD, 2>(piece, x),
+        (false, false, false) => apply_leading::<LEAD, LEAD, 2>(piece, x),
+        (false, false, true) => apply_leading::<LEAD, LEAD, 4>(piece, x),
+        (true, _, false) => apply_leading::<N, N, 2>(piece, x),
+        (true, _, true) => apply_leading::<N, N, 4>(piece, x),
     }
 }
 
@@ -1892,10 +1906,21 @@ impl Expansion {
             }
             a
         };
+        // A stuck rod's velocity, a blocking bridge's current: zero series.
+        let moves = |k: usize| self.p[..n].iter().any(|p| p[k] != 0.0);
         let v = component(V);
-        let i = if coil { component(I) } else { [0.0; MAX_TERMS] };
-        let v2 = self.square_integral(&v, theta, h);
-        let i2 = if coil { self.square_integral(&i, theta, h) } else { 0.0 };
+        let current = coil && moves(I);
+        let i = if current { component(I) } else { [0.0; MAX_TERMS] };
+        let v2 = if moves(V) {
+            self.square_integral(&v, theta, h)
+        } else {
+            0.0
+        };
+        let i2 = if current {
+            self.square_integral(&i, theta, h)
+        } else {
+            0.0
+        };
         // The base's power `m x_body'' y'` with the body's acceleration the
         // rate of its velocity `z' + y'` (the regime's row of z'' is the
         // matrix's): the series of two entries and of their rate, not of
@@ -1908,7 +1933,7 @@ impl Expansion {
             body_rate[k - 1] = k as f64 * (v[k] + base[k]) / h;
         }
         let e_in = c.m * self.product_integral(&body_rate, &base, theta, h);
-        let vi = if coil && c.power_flow {
+        let vi = if current && c.power_flow {
             self.product_integral(&v, &i, theta, h)
         } else {
             0.0
