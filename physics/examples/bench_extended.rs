@@ -8,7 +8,8 @@
 //! linear stepper (the paper's model, what the FMU runs with every extension
 //! off) 15 times, the best of each and the median ratio of the pairs: the
 //! extended stepper with everything off, each extension alone, the realistic
-//! study's stops and battery, all together, and the power-flow efficiency
+//! study's stops and battery, every extension with the study's stroke and
+//! with a 1.5-mm one, and the power-flow efficiency
 //! model alone, behind the battery and with all; with
 //! an argument, the cases whose names contain it only (for a profiler:
 //! `valgrind --tool=callgrind` counts instructions, steadier than the time on
