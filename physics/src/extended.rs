@@ -458,7 +458,6 @@ struct RegimeData {
     regime: Regime,
     r_load: u64,
     matrix: Mat,
-    sparse: Sparse,
     /// [`balanced_norm`] of the matrix.
     norm: f64,
     exits: Exits,
@@ -1318,7 +1317,6 @@ impl ExtendedHarvester {
             regime,
             r_load,
             matrix,
-            sparse: Sparse::new(&matrix),
             norm: balanced_norm(&matrix),
             exits,
             scan: scan_length(&matrix),
@@ -1744,38 +1742,22 @@ fn powers(a: &[f64; MAX_TERMS], theta: f64, n: usize) -> [f64; MAX_TERMS] {
 /// sub-intervals are left to the exponentials.
 const MAX_SUBINTERVALS: usize = 4;
 
-/// A regime's matrix as its nonzero entries, row by row (about 20 of 100).
-#[derive(Clone, Copy, Debug)]
-struct Sparse {
-    entries: [(u8, u8, f64); N * N],
-    len: usize,
-}
-
-impl Sparse {
-    fn new(m: &Mat) -> Self {
-        let mut s = Self {
-            entries: [(0, 0, 0.0); N * N],
-            len: 0,
-        };
-        for i in 0..N {
-            for j in 0..N {
-                if m[(i, j)] != 0.0 {
-                    s.entries[s.len] = (i as u8, j as u8, m[(i, j)]);
-                    s.len += 1;
-                }
-            }
+/// `M x scale` for a state whose entries from `K` on are zero (and stay so:
+/// the external input's block does not depend on the rest), `M` by columns:
+/// the next term of a Taylor series from the last, `scale = h / k`. Dense
+/// over the leading block, which the compiler vectorizes: a third of the
+/// instructions of the matrix's 20-odd nonzero entries taken one by one.
+fn next_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) -> [f64; N] {
+    let mut y = [0.0; N];
+    for (column, &xj) in columns[..K].iter().zip(&x[..K]) {
+        for i in 0..K {
+            y[i] += column[i] * xj;
         }
-        s
     }
-
-    /// `M x h / k`: the next term of a Taylor series from the last.
-    fn next_term(&self, x: &[f64; N], scale: f64) -> [f64; N] {
-        let mut y = [0.0; N];
-        for &(i, j, a) in &self.entries[..self.len] {
-            y[i as usize] += a * x[j as usize];
-        }
-        y.map(|yi| yi * scale)
+    for yi in &mut y[..K] {
+        *yi *= scale;
     }
+    y
 }
 
 /// The infinity norm of `D^-1 M D`, `D` the diagonal (of powers of 2) that
@@ -1820,7 +1802,9 @@ struct Expansion {
 }
 
 impl Expansion {
-    fn new(m: &Sparse, norm: f64, xi: &Vec10, h: f64) -> Self {
+    fn new(m: &Mat, norm: f64, xi: &Vec10, h: f64) -> Self {
+        let columns = &m.data.0;
+        let leading = xi.data.0[0][LEAD..].iter().all(|&xj| xj == 0.0);
         let x = norm * h;
         let bound = x.exp();
         let mut e = Self {
@@ -1831,7 +1815,12 @@ impl Expansion {
         // `x^n / n!` for the next `n`.
         let mut remainder = x;
         while e.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
-            e.p[e.len] = m.next_term(&e.p[e.len - 1], h * RECIPROCALS[e.len - 1]);
+            let (last, scale) = (&e.p[e.len - 1], h * RECIPROCALS[e.len - 1]);
+            e.p[e.len] = if leading {
+                next_term::<LEAD>(columns, last, scale)
+            } else {
+                next_term::<N>(columns, last, scale)
+            };
             e.len += 1;
             remainder *= x / e.len as f64;
         }
@@ -2079,7 +2068,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
     let mut x = *xi;
     let mut total = [0.0; 4];
     for j in 0..count {
-        let e = Expansion::new(&d.sparse, d.norm, &x, h);
+        let e = Expansion::new(&d.matrix, d.norm, &x, h);
         let x_end = e.at(1.0);
         let known = end.filter(|_| j + 1 == count);
         let crossed = |g: &Row| row_dot(g, &x_end) > 0.0 || known.is_some_and(|end| row_dot(g, end) > 0.0);
