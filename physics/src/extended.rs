@@ -1802,29 +1802,36 @@ struct Expansion {
 }
 
 impl Expansion {
-    fn new(m: &Mat, norm: f64, xi: &Vec10, h: f64) -> Self {
+    /// No terms: storage for [`Expansion::expand`], which a march reuses
+    /// for its sub-intervals (an expansion is 1.6 kB: returned by value it
+    /// would be copied).
+    fn empty() -> Self {
+        Self {
+            p: [[0.0; N]; MAX_TERMS],
+            len: 0,
+        }
+    }
+
+    /// The expansion from `xi` over `h` in place of the last.
+    fn expand(&mut self, m: &Mat, norm: f64, xi: &Vec10, h: f64) {
         let columns = &m.data.0;
         let leading = xi.data.0[0][LEAD..].iter().all(|&xj| xj == 0.0);
         let x = norm * h;
         let bound = x.exp();
-        let mut e = Self {
-            p: [[0.0; N]; MAX_TERMS],
-            len: 1,
-        };
-        e.p[0] = xi.data.0[0];
+        self.p[0] = xi.data.0[0];
+        self.len = 1;
         // `x^n / n!` for the next `n`.
         let mut remainder = x;
-        while e.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
-            let (last, scale) = (&e.p[e.len - 1], h * RECIPROCALS[e.len - 1]);
-            e.p[e.len] = if leading {
+        while self.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
+            let (last, scale) = (&self.p[self.len - 1], h * RECIPROCALS[self.len - 1]);
+            self.p[self.len] = if leading {
                 next_term::<LEAD>(columns, last, scale)
             } else {
                 next_term::<N>(columns, last, scale)
             };
-            e.len += 1;
-            remainder *= x / e.len as f64;
+            self.len += 1;
+            remainder *= x / self.len as f64;
         }
-        e
     }
 
     /// The state at `theta`, by Horner's rule.
@@ -2067,8 +2074,9 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
     let h = length / count as f64;
     let mut x = *xi;
     let mut total = [0.0; 4];
+    let mut e = Expansion::empty();
     for j in 0..count {
-        let e = Expansion::new(&d.matrix, d.norm, &x, h);
+        e.expand(&d.matrix, d.norm, &x, h);
         let x_end = e.at(1.0);
         let known = end.filter(|_| j + 1 == count);
         let crossed = |g: &Row| row_dot(g, &x_end) > 0.0 || known.is_some_and(|end| row_dot(g, end) > 0.0);
