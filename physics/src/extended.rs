@@ -311,6 +311,8 @@ struct Coefficients {
     screw_factors: [f64; 2],
     /// Series resistance of the conducting circuit, Ohm.
     r_circuit: f64,
+    /// `1 / r_circuit`: a product per piece's energies, not a division.
+    conductance: f64,
     /// Bridge threshold: 2 V_d (plus V_bat), V.
     threshold: f64,
     l_coil: f64,
@@ -712,6 +714,7 @@ impl ExtendedHarvester {
             gear_factors,
             screw_factors,
             r_circuit,
+            conductance: 1.0 / r_circuit,
             threshold,
             l_coil: self.ext.l_coil,
             w,
@@ -1543,7 +1546,7 @@ impl ExtendedHarvester {
                 vi_state
             } else if r.conduct != 0 {
                 // I = (K v - D chi) / R.
-                (c.emf * v2 - c.threshold * f64::from(r.conduct) * dz) / c.r_circuit
+                (c.emf * v2 - c.threshold * f64::from(r.conduct) * dz) * c.conductance
             } else {
                 0.0
             };
@@ -1557,12 +1560,12 @@ impl ExtendedHarvester {
             let (i2, i_abs) = if inductive {
                 // L dI = K dz - D chi tau - R integral I.
                 let di = end[I] - start[I];
-                (i2_state, chi * (k * dz - d * chi * tau - c.l_coil * di) / c.r_circuit)
+                (i2_state, chi * (k * dz - d * chi * tau - c.l_coil * di) * c.conductance)
             } else {
                 // I = (K v - D chi) / R: integral I^2 and |I| from v^2, dz and tau.
                 (
-                    (k * k * v2 - 2.0 * k * d * chi * dz + d * d * tau) / (c.r_circuit * c.r_circuit),
-                    (chi * k * dz - d * tau) / c.r_circuit,
+                    (k * k * v2 - 2.0 * k * d * chi * dz + d * d * tau) * (c.conductance * c.conductance),
+                    (chi * k * dz - d * tau) * c.conductance,
                 )
             };
             e.e_int += self.params.r_int * i2;
@@ -1830,7 +1833,7 @@ impl Expansion {
                 next_term::<N>(columns, last, scale)
             };
             self.len += 1;
-            remainder *= x / self.len as f64;
+            remainder *= x * RECIPROCALS[self.len - 1];
         }
     }
 
@@ -1925,8 +1928,9 @@ impl Expansion {
         for (b, p) in base.iter_mut().zip(&self.p[..n]) {
             *b = c.amplitude * c.w * p[C] + p[YV];
         }
+        let per_second = 1.0 / h;
         for k in 1..n {
-            body_rate[k - 1] = k as f64 * (v[k] + base[k]) / h;
+            body_rate[k - 1] = k as f64 * per_second * (v[k] + base[k]);
         }
         let e_in = c.m * self.product_integral(&body_rate, &base, theta, h);
         let vi = if current && c.power_flow {
