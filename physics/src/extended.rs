@@ -1437,29 +1437,44 @@ impl ExtendedHarvester {
         let mut xi = self.xi_with(&c);
         let mut remaining = h;
         let mut switched = false;
+        let mut pieces_done = 0.0;
         // Bounded by the pieces of a step: a scan length or a switch each.
         for _ in 0..1_000_000 {
             let regime = self.regime;
             self.regime_data(&c, regime);
             let scan = self.cache.regime().scan;
-            let length = remaining.min(scan);
-            // Before a switch the lengths recur step after step; after one,
-            // not: the rest of such a step is expanded afresh. A switch is
+            // Before a switch the step is in equal pieces of at most a scan,
+            // one length a regime step after step; after one the rest is in
+            // scans, and what is left of it is expanded afresh. A switch is
             // located on the piece's Taylor expansion.
+            let (length, cached, last) = if switched {
+                let length = remaining.min(scan);
+                (length, length == scan, length == remaining)
+            } else {
+                let pieces = (h / scan).ceil();
+                pieces_done += 1.0;
+                (h / pieces, true, pieces_done >= pieces)
+            };
             let d = self.cache.regime();
-            let outcome = if length == scan || !switched {
+            let outcome = if cached {
                 let slot = self.piece(&c, regime, length);
                 let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
                 let d = self.cache.regime();
                 if !d.exits.iter().any(|(_, g)| row_dot(g, &end) > 0.0) {
-                    Outcome::Through { end, integrals }
-                } else {
-                    match march(d, &c, &xi, length, Some(&end)) {
-                        Some(outcome) => outcome,
-                        None => self
-                            .ladder(&c, &xi, length)
-                            .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals)))),
+                    // The common case, without building an outcome.
+                    self.accumulate(&c, &xi, &end, length, integrals);
+                    xi = end;
+                    remaining -= length;
+                    if last {
+                        break;
                     }
+                    continue;
+                }
+                match march(d, &c, &xi, length, Some(&end)) {
+                    Some(outcome) => outcome,
+                    None => self
+                        .ladder(&c, &xi, length)
+                        .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals)))),
                 }
             } else {
                 match march(d, &c, &xi, length, None) {
@@ -1474,6 +1489,9 @@ impl ExtendedHarvester {
                     self.accumulate(&c, &xi, &end, length, integrals);
                     xi = end;
                     remaining -= length;
+                    if last {
+                        break;
+                    }
                 }
                 Outcome::Exit {
                     exit,
