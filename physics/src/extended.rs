@@ -1443,17 +1443,19 @@ impl ExtendedHarvester {
             let regime = self.regime;
             self.regime_data(&c, regime);
             let scan = self.cache.regime().scan;
-            // Before a switch the step is in equal pieces of at most a scan,
-            // one length a regime step after step; after one the rest is in
-            // scans, and what is left of it is expanded afresh. A switch is
-            // located on the piece's Taylor expansion.
+            // The step is in equal pieces of at most a scan, one length a
+            // regime step after step; after a switch what is left of the
+            // step is in such pieces too, and the rest shorter than one is
+            // expanded afresh. A switch is located on the piece's Taylor
+            // expansion.
+            let pieces = (h / scan).ceil();
+            let unit = h / pieces;
             let (length, cached, last) = if switched {
-                let length = remaining.min(scan);
-                (length, length == scan, length == remaining)
+                let length = remaining.min(unit);
+                (length, length == unit, length == remaining)
             } else {
-                let pieces = (h / scan).ceil();
                 pieces_done += 1.0;
-                (h / pieces, true, pieces_done >= pieces)
+                (unit, true, pieces_done >= pieces)
             };
             let d = self.cache.regime();
             let outcome = if cached {
