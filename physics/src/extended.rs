@@ -417,9 +417,8 @@ const LANES: [usize; 4] = [0, 2, 1, 3];
 /// A piece's key: its regime, its length and the load it was made for.
 type Key = [u64; 3];
 
-/// How many recurring pieces are kept: a step length and a scan length (and
-/// the rest of a step after a scan) for each regime a run visits, a few
-/// dozen with every extension on.
+/// How many recurring pieces are kept: a piece length for each regime a run
+/// visits (and a stiff regime's rungs), a few dozen with every extension on.
 const CACHE_CAPACITY: usize = 64;
 /// How many of the slots found last are tried first.
 const RECENT: usize = 4;
@@ -438,7 +437,7 @@ struct PieceCache {
     pieces: Vec<Piece>,
     next: usize,
     /// The slots found last, the latest first: from step to step the same
-    /// few pieces recur (a step, or on a stop a scan and the rest).
+    /// few pieces recur (one a regime, and the regimes a run goes through in turn).
     recent: [usize; RECENT],
     /// The regimes visited last with what depends on each alone (a run
     /// alternates between a few), replaced round-robin, and the one stepped
