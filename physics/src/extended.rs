@@ -1447,8 +1447,14 @@ impl ExtendedHarvester {
             // step is in such pieces too, and the rest shorter than one is
             // expanded afresh. A switch is located on the piece's Taylor
             // expansion.
-            let pieces = (h / scan).ceil();
-            let unit = h / pieces;
+            // Most regimes' scans are longer than a step (no division then:
+            // `ceil` is a call on x86-64's baseline).
+            let (pieces, unit) = if h <= scan {
+                (1.0, h)
+            } else {
+                let pieces = (h / scan).ceil();
+                (pieces, h / pieces)
+            };
             let (length, cached, last) = if switched {
                 let length = remaining.min(unit);
                 (length, length == unit, length == remaining)
