@@ -1638,12 +1638,14 @@ fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
     let no_current = x[I] == 0.0 && !piece.current_moves;
     // Without a coil the current's integrals are the rod's (`accumulate`).
     let coil_forms = c.l_coil > 0.0 && !no_current;
-    match (external, no_current, coil_forms) {
-        (false, true, _) => apply_leading::<I, LEAD, 2>(piece, x),
-        (false, false, false) => apply_leading::<LEAD, LEAD, 2>(piece, x),
-        (false, false, true) => apply_leading::<LEAD, LEAD, 4>(piece, x),
-        (true, _, false) => apply_leading::<N, N, 2>(piece, x),
-        (true, _, true) => apply_leading::<N, N, 4>(piece, x),
+    // `z' I` is the power flow's only.
+    match (external, no_current, coil_forms, c.power_flow) {
+        (false, true, _, _) => apply_leading::<I, LEAD, 2>(piece, x),
+        (false, false, false, _) => apply_leading::<LEAD, LEAD, 2>(piece, x),
+        (false, false, true, false) => apply_leading::<LEAD, LEAD, 3>(piece, x),
+        (false, false, true, true) => apply_leading::<LEAD, LEAD, 4>(piece, x),
+        (true, _, false, _) => apply_leading::<N, N, 2>(piece, x),
+        (true, _, true, _) => apply_leading::<N, N, 4>(piece, x),
     }
 }
 
