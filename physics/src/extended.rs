@@ -1446,9 +1446,8 @@ impl ExtendedHarvester {
             // regime step after step; after a switch what is left of the
             // step is in such pieces too, and the rest shorter than one is
             // expanded afresh. A switch is located on the piece's Taylor
-            // expansion.
-            // Most regimes' scans are longer than a step (no division then:
-            // `ceil` is a call on x86-64's baseline).
+            // expansion. Most regimes' scans are longer than a step: no
+            // division then (and `ceil` is a call on x86-64's baseline).
             let (pieces, unit) = if h <= scan {
                 (1.0, h)
             } else {
@@ -1632,7 +1631,7 @@ impl ExtendedHarvester {
 /// Every piece is applied here, cached or rebuilt alike: the same bits.
 fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
     let x = &xi.data.0[0];
-    let external = x[LEAD..].iter().any(|&xj| xj != 0.0);
+    let external = !without_external(x);
     // The current's row of the matrix is zero: from 0 it stays 0, and rows
     // up to `LEAD` keep the vectors' pairs whole.
     let no_current = x[I] == 0.0 && !piece.current_moves;
@@ -1659,12 +1658,7 @@ fn apply_leading<const COLUMNS: usize, const ROWS: usize, const L: usize>(
     piece: &Piece,
     x: &[f64; N],
 ) -> (Vec10, [f64; 4]) {
-    let mut end = [0.0; N];
-    for (column, &xj) in piece.phi[..COLUMNS].iter().zip(&x[..COLUMNS]) {
-        for i in 0..ROWS {
-            end[i] += column[i] * xj;
-        }
-    }
+    let end = leading_product::<COLUMNS, ROWS>(&piece.phi, x);
     let mut sums = [0.0; L];
     for j in 0..COLUMNS {
         for i in 0..=j {
@@ -1772,18 +1766,34 @@ fn powers(a: &[f64; MAX_TERMS], theta: f64, n: usize) -> [f64; MAX_TERMS] {
 /// sub-intervals are left to the exponentials.
 const MAX_SUBINTERVALS: usize = 4;
 
-/// `M x scale` for a state whose entries from `K` on are zero (and stay so:
-/// the external input's block does not depend on the rest), `M` by columns:
-/// the next term of a Taylor series from the last, `scale = h / k`. Dense
-/// over the leading block, which the compiler vectorizes: a third of the
-/// instructions of the matrix's 20-odd nonzero entries taken one by one.
-fn next_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) -> [f64; N] {
+/// `M x` over the first `COLUMNS` columns (`x`'s entries from there on
+/// zero) and `ROWS` rows (the others zero, or left so), `M` by columns: dense
+/// over the leading block, which the compiler vectorizes (a third of the
+/// instructions of the matrix's 20-odd nonzero entries taken one by one).
+// Inlined into each piece's hot loop: called out of line it costs 2 % a step.
+#[inline(always)]
+fn leading_product<const COLUMNS: usize, const ROWS: usize>(columns: &[[f64; N]; N], x: &[f64; N]) -> [f64; N] {
     let mut y = [0.0; N];
-    for (column, &xj) in columns[..K].iter().zip(&x[..K]) {
-        for i in 0..K {
+    for (column, &xj) in columns[..COLUMNS].iter().zip(&x[..COLUMNS]) {
+        for i in 0..ROWS {
             y[i] += column[i] * xj;
         }
     }
+    y
+}
+
+/// The external input's entries are all zero: from such a state they stay
+/// so (its block does not depend on the rest), and only the leading `LEAD`
+/// entries move.
+#[inline(always)]
+fn without_external(x: &[f64; N]) -> bool {
+    x[LEAD..].iter().all(|&xj| xj == 0.0)
+}
+
+/// `M x scale`, the next term of a Taylor series from the last
+/// (`scale = h / k`), for a state whose entries from `K` on are zero.
+fn next_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) -> [f64; N] {
+    let mut y = leading_product::<K, K>(columns, x);
     for yi in &mut y[..K] {
         *yi *= scale;
     }
@@ -1845,7 +1855,7 @@ impl Expansion {
     /// The expansion from `xi` over `h` in place of the last.
     fn expand(&mut self, m: &Mat, norm: f64, xi: &Vec10, h: f64) {
         let columns = &m.data.0;
-        let leading = xi.data.0[0][LEAD..].iter().all(|&xj| xj == 0.0);
+        let leading = without_external(&xi.data.0[0]);
         let x = norm * h;
         let bound = x.exp();
         self.p[0] = xi.data.0[0];
