@@ -462,6 +462,8 @@ struct RegimeData {
     /// [`balanced_norm`] of the matrix.
     norm: f64,
     exits: Exits,
+    /// Each exit's rate `g M`, whose sign shows where `g` turns back.
+    rates: [Row; MAX_EXITS],
     scan: f64,
 }
 
@@ -1236,17 +1238,18 @@ impl ExtendedHarvester {
     }
 
     /// The quadratic forms of the energies in `regime`: `v^2`, `I^2` (the
-    /// state's), the base's power and `v I` (the state's).
-    fn forms(&self, c: &Coefficients, regime: Regime) -> [Mat; 4] {
+    /// state's), the base's power and `v I` (the state's), each as the rows
+    /// it pairs.
+    fn forms(&self, c: &Coefficients, regime: Regime) -> [Pairing; 4] {
         let (mut e_v, mut e_i) = (Row::zeros(), Row::zeros());
         e_v[V] = 1.0;
         e_i[I] = 1.0;
         let body_acc = self.acceleration(c, regime) + Self::base_acceleration(c);
         [
-            e_v.transpose() * e_v,
-            e_i.transpose() * e_i,
-            symmetric(&body_acc, &Self::base_velocity(c)) * c.m,
-            symmetric(&e_v, &e_i),
+            (e_v, e_v, 1.0),
+            (e_i, e_i, 1.0),
+            (body_acc, Self::base_velocity(c), c.m),
+            (e_v, e_i, 1.0),
         ]
     }
 
@@ -1256,8 +1259,11 @@ impl ExtendedHarvester {
     /// `W = integral xi xi^T` of the trajectory, whose trace against each
     /// form is its integral.
     fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> (Mat, [f64; 4]) {
-        let (phi_t, w) = van_loan(&m.transpose(), &(xi * xi.transpose()), tau);
-        let integrals = self.forms(c, regime).map(|q| q.component_mul(&w).sum());
+        let moments = Some((xi.transpose(), xi.transpose(), 1.0));
+        let (phi_t, [w, ..]) = van_loan(&m.transpose(), &[moments, None, None, None], tau);
+        let integrals = self
+            .forms(c, regime)
+            .map(|(a, b, scale)| symmetric(&a, &b).component_mul(&w).sum() * scale);
         (phi_t.transpose(), integrals)
     }
 
@@ -1276,16 +1282,13 @@ impl ExtendedHarvester {
     #[inline(never)]
     fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key) -> usize {
         let m = self.cache.regime().matrix;
-        let qs = self.forms(c, regime);
-        let (phi, g_v) = van_loan(&m, &qs[0], tau);
-        let mut grams = [g_v, Mat::zeros(), Mat::zeros(), Mat::zeros()];
         // The coil's integrals with a coil only; `z' I` for the power flow's loss.
         let wanted = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
-        for k in 1..4 {
-            if wanted[k] {
-                grams[k] = van_loan(&m, &qs[k], tau).1;
-            }
+        let mut pairings = [None; 4];
+        for ((pairing, form), wanted) in pairings.iter_mut().zip(self.forms(c, regime)).zip(wanted) {
+            *pairing = wanted.then_some(form);
         }
+        let (phi, grams) = van_loan(&m, &pairings, tau);
         let mut forms = [[0.0; 4]; PAIRS];
         for j in 0..N {
             for i in 0..=j {
@@ -1315,12 +1318,17 @@ impl ExtendedHarvester {
         let matrix = self.matrix(c, regime);
         let mut exits = Exits::new();
         self.exit_rows(c, regime, &mut exits);
+        let mut rates = [Row::zeros(); MAX_EXITS];
+        for (rate, (_, g)) in rates.iter_mut().zip(exits.iter()) {
+            *rate = g * matrix;
+        }
         self.cache.insert_regime(RegimeData {
             regime,
             r_load,
             matrix,
             norm: balanced_norm(&matrix),
             exits,
+            rates,
             scan: scan_length(&matrix),
         });
     }
@@ -1338,7 +1346,9 @@ impl ExtendedHarvester {
             let d = self.cache.regime();
             (d.regime, d.scan, d.norm)
         };
-        let reach = TAYLOR_REACH * MAX_SUBINTERVALS as f64 / norm;
+        // A rest of `|B| h` up to 4 (in sub-intervals of at most 1.5): a
+        // longer one costs more in expansions than the rungs it saves.
+        let reach = 4.0 / norm;
         if !reach.is_finite() {
             return None;
         }
@@ -1348,10 +1358,12 @@ impl ExtendedHarvester {
             if length - done >= rung {
                 let slot = self.piece(c, regime, rung);
                 let (mut end, integrals) = apply(self.cache.piece(slot), c, &x);
-                let crossed = |end: &Vec10, d: &RegimeData| d.exits.iter().any(|(_, g)| row_dot(g, end) > 0.0);
-                if !crossed(&end, self.cache.regime()) {
+                if !any_exit(self.cache.regime(), &end) {
                     add(&mut total, integrals);
                     (x, done) = (end, done + rung);
+                    // A guarded piece spans more than one scan: the largest
+                    // rung again while it fits.
+                    continue;
                 } else {
                     // Halved down to march's reach: the crossing is in the
                     // first half whose end an exit holds at.
@@ -1359,7 +1371,7 @@ impl ExtendedHarvester {
                         rung *= 0.5;
                         let slot = self.piece(c, regime, rung);
                         let (mid, integrals) = apply(self.cache.piece(slot), c, &x);
-                        if crossed(&mid, self.cache.regime()) {
+                        if any_exit(self.cache.regime(), &mid) {
                             end = mid;
                         } else {
                             add(&mut total, integrals);
@@ -1437,24 +1449,30 @@ impl ExtendedHarvester {
         let mut remaining = h;
         let mut switched = false;
         let mut pieces_done = 0.0;
+        // A guarded piece taken again in scans: how many are left, their
+        // length, and whether the guarded piece was the step's last.
+        let (mut split, mut split_length, mut split_last) = (0usize, 0.0, false);
         // Bounded by the pieces of a step: a scan length or a switch each.
         for _ in 0..1_000_000 {
             let regime = self.regime;
             self.regime_data(&c, regime);
             let scan = self.cache.regime().scan;
-            // The step is in equal pieces of at most a scan, one length a
-            // regime step after step; after a switch what is left of the
-            // step is in such pieces too, and the rest shorter than one is
-            // expanded afresh. A switch is located on the piece's Taylor
-            // expansion. Most regimes' scans are longer than a step: no
-            // division then (and `ceil` is a call on x86-64's baseline).
-            let (pieces, unit) = if h <= scan {
+            // The step is in equal pieces of at most `GUARDED` scans, one
+            // length a regime step after step; after a switch what is left
+            // of the step is in such pieces too, and the rest shorter than
+            // one is expanded afresh. A switch is located on the piece's
+            // Taylor expansion. Most regimes' scans are longer than a step:
+            // no division then (and `ceil` is a call on x86-64's baseline).
+            let (pieces, unit) = if h <= GUARDED * scan {
                 (1.0, h)
             } else {
-                let pieces = (h / scan).ceil();
+                let pieces = (h / (GUARDED * scan)).ceil();
                 (pieces, h / pieces)
             };
-            let (length, cached, last) = if switched {
+            let (length, cached, last) = if split > 0 {
+                split -= 1;
+                (split_length, true, split_last && split == 0)
+            } else if switched {
                 let length = remaining.min(unit);
                 (length, length == unit, length == remaining)
             } else {
@@ -1466,7 +1484,14 @@ impl ExtendedHarvester {
                 let slot = self.piece(&c, regime, length);
                 let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
                 let d = self.cache.regime();
-                if !d.exits.iter().any(|(_, g)| row_dot(g, &end) > 0.0) {
+                if !any_exit(d, &end) {
+                    if length > d.scan && turns_back(d, &xi, &end) {
+                        // An exit may cross and return within: the piece
+                        // again, in scans.
+                        let count = (length / d.scan).ceil();
+                        (split, split_length, split_last) = (count as usize, length / count, last);
+                        continue;
+                    }
                     // The common case, without building an outcome.
                     self.accumulate(&c, &xi, &end, length, integrals);
                     xi = end;
@@ -1517,6 +1542,7 @@ impl ExtendedHarvester {
                     }
                     self.switches += 1;
                     switched = true;
+                    split = 0;
                 }
             }
             if remaining <= 1e-15 * h {
@@ -1689,6 +1715,11 @@ fn row_dot(g: &Row, x: &Vec10) -> f64 {
     (0..N).map(|i| g[i][0] * x[i]).sum()
 }
 
+/// The matrix `scale (a^T b + b^T a) / 2` of a quadratic form as the rows it
+/// pairs: of rank two at most, which [`van_loan`] multiplies by without a
+/// product of matrices.
+type Pairing = (Row, Row, f64);
+
 /// `(a^T b + b^T a) / 2`.
 fn symmetric(a: &Row, b: &Row) -> Mat {
     (a.transpose() * b + b.transpose() * a) * 0.5
@@ -1701,6 +1732,28 @@ fn scan_length(m: &Mat) -> f64 {
     // coil's R / L) only makes it monotone faster: not scanned for.
     let rate = (m[(V, Z)].abs().sqrt()).max(m[(S, C)].abs()).max(1e-3);
     0.05 / rate
+}
+
+/// How many scans a guarded piece spans. Over a scan an exit that holds at
+/// neither end may still cross and return if it turns back by a graze of
+/// `(0.05 rad)^2 / 8` of its swing; a guarded piece is taken again in scans
+/// where an exit's rate falls from > 0 to < 0 (it turns back within), so
+/// that only a graze between two turns within `0.15 rad` passes, of order
+/// `(0.15 rad)^3 / 12`: as small.
+const GUARDED: f64 = 3.0;
+
+/// Whether an exit's rate `g M xi` falls from > 0 at `start` to < 0 at
+/// `end`: `g` has a maximum between them.
+fn turns_back(d: &RegimeData, start: &Vec10, end: &Vec10) -> bool {
+    d.rates[..d.exits.len]
+        .iter()
+        .any(|r| row_dot(r, start) > 0.0 && row_dot(r, end) < 0.0)
+}
+
+/// Whether an exit holds at `x`: the regime is left.
+#[inline(always)]
+fn any_exit(d: &RegimeData, x: &Vec10) -> bool {
+    d.exits.iter().any(|(_, g)| row_dot(g, x) > 0.0)
 }
 
 /// Where `g . xi(tau)` crosses 0 upwards in `(0, length]`, given that it is
@@ -1738,9 +1791,12 @@ fn locate(m: &Mat, xi: &Vec10, g: &Row, length: f64, end: &Vec10) -> (f64, Vec10
 /// norm: below the rounding of the exponential it replaces.
 const TAYLOR_TOLERANCE: f64 = 1e-17;
 /// Longest sub-interval of an expansion, as `|B| h` (`B` the balanced
-/// matrix): then `MAX_TERMS` terms reach the tolerance (`e / 20! = 1.1e-18`).
-const TAYLOR_REACH: f64 = 1.0;
-const MAX_TERMS: usize = 20;
+/// matrix): then `MAX_TERMS` terms reach the tolerance (`e^1.5 1.5^24 / 24!
+/// = 1.2e-19`). One sub-interval of a coil's piece (`|B| h` about 1.5 at 1
+/// ms) rather than two takes fewer terms in all; longer ones, with more
+/// terms, cost more for every expansion's fixed-length arrays.
+const TAYLOR_REACH: f64 = 1.5;
+const MAX_TERMS: usize = 24;
 /// `1 / (d + 1)`: the series' factors without a division each.
 const RECIPROCALS: [f64; 2 * MAX_TERMS] = {
     let mut r = [0.0; 2 * MAX_TERMS];
@@ -1800,11 +1856,19 @@ fn next_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) 
     y
 }
 
-/// The infinity norm of `D^-1 M D`, `D` the diagonal (of powers of 2) that
-/// balances rows against columns (Parlett and Reinsch): a bound of the rate
-/// at which the solution turns, in a norm that weighs each state by its own
-/// scale, for the Taylor expansion's remainder.
+/// The infinity norm of `D^-1 M D`, `D` the [`balance`] of `M`: a bound of
+/// the rate at which the solution turns, in a norm that weighs each state by
+/// its own scale, for the Taylor expansion's remainder.
 fn balanced_norm(m: &Mat) -> f64 {
+    let d = balance(m);
+    (0..N)
+        .map(|i| (0..N).map(|j| m[(i, j)].abs() * d[j] / d[i]).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+/// The diagonal `D` (of powers of 2, so that scaling by it is exact) that
+/// balances the rows of `D^-1 M D` against its columns (Parlett and Reinsch).
+fn balance(m: &Mat) -> [f64; N] {
     let mut d = [1.0f64; N];
     for _ in 0..30 {
         let mut changed = false;
@@ -1827,9 +1891,7 @@ fn balanced_norm(m: &Mat) -> f64 {
             break;
         }
     }
-    (0..N)
-        .map(|i| (0..N).map(|j| m[(i, j)].abs() * d[j] / d[i]).sum::<f64>())
-        .fold(0.0, f64::max)
+    d
 }
 
 /// The exact solution over a sub-interval of length `h` from `xi` as its
@@ -2106,7 +2168,8 @@ impl Outcome {
 /// regime is too stiff for a few sub-intervals.
 fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<&Vec10>) -> Option<Outcome> {
     const WIDTH: f64 = 1e-13;
-    let count = (d.norm * length / TAYLOR_REACH).ceil().max(1.0);
+    // Sub-intervals of at most a scan, at whose ends the exits are watched.
+    let count = (d.norm * length / TAYLOR_REACH).max(length / d.scan).ceil().max(1.0);
     // NaN (a non-finite state or matrix) too.
     if count.is_nan() || count > MAX_SUBINTERVALS as f64 {
         return None;
@@ -2163,17 +2226,32 @@ fn exp(m: &Mat, h: f64) -> Mat {
     (m * h).exp()
 }
 
-/// `exp(M tau)` and `G = integral_0^tau exp(M s)^T Q exp(M s) ds`, so that
-/// `integral xi^T Q xi = xi0^T G xi0`, by Van Loan's block exponential
-/// `exp([[-M^T, Q], [0, M]] h0) = [[., G1], [0, exp(M h0)]]`, `G = exp(M h0)^T G1`,
-/// taken on a short step `h0` (`|M h0| <= 1/4`) and doubled back up. The
-/// exponential is its Taylor series to degree 14 (the next term is below
-/// 1e-17 of `|Q| h0`), evaluated by Horner's rule on the two blocks needed
-/// only: a third of the work of the dense 20 x 20 exponential.
-fn van_loan(m: &Mat, q: &Mat, tau: f64) -> (Mat, Mat) {
+/// `exp(M tau)` and, for each form `Q` given, `G = integral_0^tau exp(M s)^T
+/// Q exp(M s) ds`, so that `integral xi^T Q xi = xi0^T G xi0`, by Van Loan's
+/// block exponential `exp([[-M^T, Q], [0, M]] h0) = [[., G1], [0, exp(M h0)]]`,
+/// `G = exp(M h0)^T G1`, taken on a short step `h0` (`|M h0| <= 1/4`, `M`
+/// balanced, which saves doublings where the excitation's or a stop's
+/// entries are large) and doubled back up. The exponential is its Taylor
+/// series to degree 14 (the
+/// next term is below 1e-17 of `|Q| h0`), evaluated by Horner's rule on the
+/// blocks needed only, `exp(M h0)` once for every form, and `Q` of rank two
+/// multiplied as its rows: a sixth of the work of a dense 20 x 20
+/// exponential for each form.
+fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4]) {
     const DEGREE: usize = 14;
+    // exp(M t) = D exp(B t) D^-1 for B = D^-1 M D, and a form's Gram
+    // D^-1 G_B D^-1, G_B that of `D Q D`, whose rows are the rows times D.
+    let d_scale = balance(m);
+    let (scale, unscale) = (
+        Mat::from_diagonal(&Vec10::from_iterator(d_scale)),
+        Mat::from_diagonal(&Vec10::from_iterator(d_scale.map(|x| 1.0 / x))),
+    );
+    let m = &(unscale * m * scale);
+    let pairings = &pairings.map(|p| p.map(|(x, y, w)| (x * scale, y * scale, w)));
+    // The larger of the norms of M (for exp(M h0)) and of M^T (for the form's block).
     let norm = (0..N)
         .map(|i| m.row(i).iter().map(|x| x.abs()).sum::<f64>())
+        .chain((0..N).map(|j| m.column(j).iter().map(|x| x.abs()).sum::<f64>()))
         .fold(0.0, f64::max);
     let mut doublings = 0;
     let mut h0 = tau;
@@ -2181,21 +2259,37 @@ fn van_loan(m: &Mat, q: &Mat, tau: f64) -> (Mat, Mat) {
         h0 *= 0.5;
         doublings += 1;
     }
-    let (p, qh, r) = (-m.transpose() * h0, q * h0, m * h0);
-    // T <- I + C T / k, C = [[p, qh], [0, r]], T = [[., b], [0, d]].
-    let (mut b, mut d) = (Mat::zeros(), Mat::identity());
+    let (p, r) = (-m.transpose() * h0, m * h0);
+    // T <- I + C T / k, C = [[p, Q h0], [0, r]], T = [[., b], [0, d]] for each form.
+    let (mut b, mut d) = ([Mat::zeros(); 4], Mat::identity());
     for k in (1..=DEGREE).rev() {
         let inv = 1.0 / k as f64;
-        b = (p * b + qh * d) * inv;
+        for (b, pairing) in b.iter_mut().zip(pairings) {
+            if let Some((x, y, scale)) = pairing {
+                // Q h0 d = (x^T (y d) + y^T (x d)) scale h0 / 2.
+                let w = 0.5 * scale * h0;
+                let qd = x.transpose() * (y * d * w) + y.transpose() * (x * d * w);
+                *b = (p * *b + qd) * inv;
+            }
+        }
         d = r * d * inv + Mat::identity();
     }
     let mut phi = d;
-    let mut gram: Mat = phi.transpose() * b;
+    let mut grams = [Mat::zeros(); 4];
+    for ((gram, b), pairing) in grams.iter_mut().zip(&b).zip(pairings) {
+        if pairing.is_some() {
+            *gram = phi.transpose() * b;
+        }
+    }
     for _ in 0..doublings {
-        gram += phi.transpose() * gram * phi;
+        for (gram, pairing) in grams.iter_mut().zip(pairings) {
+            if pairing.is_some() {
+                *gram += phi.transpose() * *gram * phi;
+            }
+        }
         phi *= phi;
     }
-    (phi, gram)
+    (scale * phi * unscale, grams.map(|g| unscale * g * unscale))
 }
 
 #[cfg(test)]
@@ -2570,6 +2664,77 @@ mod tests {
     }
 
     #[test]
+    fn a_guarded_piece_finds_a_graze_within_it() {
+        // Stuck, the rod breaks away where the driving force passes F_s. The
+        // stuck regime's scan is 0.05 rad of the excitation (1.17 ms), so a
+        // 3-ms step about the force's peak is one guarded piece, in which a
+        // peak above F_s by less than the 0.9 N the force falls in 1.5 ms
+        // holds the break-away exit at neither end: only the guard (the
+        // exit's rate falls from > 0 to < 0) sees it, and takes the piece
+        // again in scans of 1 ms, which find a graze above F_s by more than
+        // the force falls in 0.5 ms (0.1 N). 60 steps of 0.05 ms find it too.
+        let at = |z: f64, time: f64| {
+            let mut h = ExtendedHarvester::new(Params::PAPER, STICKY, Inputs::PAPER.r_load, time);
+            (h.z, h.v) = (z, 0.0);
+            h.regime = Regime { slide: 0, ..h.regime };
+            h
+        };
+        // The guard of breaking away upward, stuck at z at `time`.
+        let guard = |z: f64, time: f64| at(z, time).exit_guards()[0];
+        // The force's peak: the best of a 1-ms scan over a period, refined
+        // by ternary search.
+        let period = 1.0 / Params::PAPER.frequency;
+        let mut peak = (0..(period * 1e3) as usize)
+            .map(|k| k as f64 * 1e-3)
+            .max_by(|&a, &b| guard(0.0, a).total_cmp(&guard(0.0, b)))
+            .unwrap();
+        let (mut lo, mut hi) = (peak - 1e-3, peak + 1e-3);
+        while hi - lo > 1e-9 {
+            let (a, b) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+            if guard(0.0, a) < guard(0.0, b) {
+                lo = a;
+            } else {
+                hi = b;
+            }
+        }
+        peak = 0.5 * (lo + hi);
+        // The guard is affine in z: z for a peak `excess` above F_s.
+        let (g0, per_z) = (guard(0.0, peak), (guard(1e-4, peak) - guard(0.0, peak)) / 1e-4);
+        let start = peak - 1.5e-3;
+        let mut grazes = 0;
+        for excess in [-0.3, -0.1, 0.2, 0.3, 0.5, 0.7, 0.85] {
+            let z = (excess - g0) / per_z;
+            let (mut coarse, mut fine) = (at(z, start), at(z, start));
+            // Stuck at the piece's ends on the stuck regime's own solution.
+            let ends = [guard(z, start), guard(z, start + 3e-3)];
+            if excess > 0.0 && ends.iter().all(|&g| g < 0.0) {
+                grazes += 1;
+            }
+            coarse.step(3e-3);
+            for _ in 0..60 {
+                fine.step(5e-5);
+            }
+            assert_eq!(coarse.switches, fine.switches, "{excess} N above F_s");
+            assert_eq!(coarse.switches > 0, excess > 0.0, "{excess} N above F_s");
+            let scale_v = 1e-3 * Params::PAPER.excitation_pulsation();
+            assert!(
+                (coarse.z - fine.z).abs() < 1e-12,
+                "{excess} N: z {} vs {}",
+                coarse.z,
+                fine.z
+            );
+            assert!(
+                (coarse.v - fine.v).abs() < 1e-9 * scale_v,
+                "{excess} N: v {} vs {}",
+                coarse.v,
+                fine.v
+            );
+        }
+        // The guard, not the ends, found these.
+        assert_eq!(grazes, 5);
+    }
+
+    #[test]
     fn the_communication_step_does_not_matter() {
         for (name, ext) in [
             ("sticky", STICKY),
@@ -2582,14 +2747,25 @@ mod tests {
             ("power, coil and battery", POWER_COIL_BATTERY),
             ("power and all", POWER_ALL),
         ] {
-            let runs = [run(ext, 1e-3, 20.0), run(ext, 1e-2, 20.0), run(ext, 20.0, 20.0)];
+            // At 0.1 ms no piece spans more than a scan; at the longer steps
+            // the pieces on a stop are guarded (three scans, taken again in
+            // scans where an exit turns back): a crossing a guard let through
+            // would show here, as a 1e-3 of the stroke or more. The 200 000
+            // steps at 0.1 ms round to 1e-9 of it (seen: 1.0e-9 on the stops,
+            // the same before the guard), hence 1e-8 for that run.
+            let runs = [
+                (run(ext, 1e-3, 20.0), 1e-9),
+                (run(ext, 1e-4, 20.0), 1e-8),
+                (run(ext, 1e-2, 20.0), 1e-9),
+                (run(ext, 20.0, 20.0), 1e-9),
+            ];
             let scale_z = 0.05;
             let scale_v = scale_z * Params::PAPER.excitation_pulsation();
-            let scale_e = runs[0].energies.e_in;
-            for r in &runs[1..] {
-                let (a, b) = (&runs[0], r);
-                assert!((a.z - b.z).abs() < 1e-9 * scale_z, "{name}: z {} vs {}", a.z, b.z);
-                assert!((a.v - b.v).abs() < 1e-9 * scale_v, "{name}: v {} vs {}", a.v, b.v);
+            let scale_e = runs[0].0.energies.e_in;
+            for (r, tolerance) in &runs[1..] {
+                let (a, b, tolerance) = (&runs[0].0, r, *tolerance);
+                assert!((a.z - b.z).abs() < tolerance * scale_z, "{name}: z {} vs {}", a.z, b.z);
+                assert!((a.v - b.v).abs() < tolerance * scale_v, "{name}: v {} vs {}", a.v, b.v);
                 let (ea, eb) = (a.energies, b.energies);
                 for (x, y) in [
                     (ea.e_in, eb.e_in),
@@ -2598,7 +2774,7 @@ mod tests {
                     (ea.e_stop, eb.e_stop),
                     (ea.e_bat, eb.e_bat),
                 ] {
-                    assert!((x - y).abs() < 1e-9 * scale_e, "{name}: {ea:?} vs {eb:?}");
+                    assert!((x - y).abs() < tolerance * scale_e, "{name}: {ea:?} vs {eb:?}");
                 }
             }
         }
