@@ -1120,8 +1120,9 @@ impl BallScrewEhsa {
         // The extended state beyond the mirrored z, v, E_load, E_int (which
         // check_state checks); here, off the linear path.
         let e = &x.energies;
+        // x * 0 is 0 for a finite x and NaN otherwise: one branch for all.
         let extended = [x.current, x.v_base, e.e_in, e.e_friction, e.e_stop, e.e_diode, e.e_bat];
-        if !extended.iter().all(|y| y.is_finite()) {
+        if extended.iter().fold(0.0, |sum, y| sum + y * 0.0) != 0.0 {
             return Step::Error("the extended state holds a non-finite number".into());
         }
         Step::Ok

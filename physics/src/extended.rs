@@ -461,6 +461,9 @@ struct RegimeData {
     matrix: Mat,
     /// [`balanced_norm`] of the matrix.
     norm: f64,
+    /// `1 / D`, `D` its [`balance`]: the weights of the state's entries in
+    /// the balanced norm.
+    weights: [f64; N],
     exits: Exits,
     /// Each exit's rate `g M`, whose sign shows where `g` turns back.
     rates: [Row; MAX_EXITS],
@@ -1327,6 +1330,7 @@ impl ExtendedHarvester {
             r_load,
             matrix,
             norm: balanced_norm(&matrix),
+            weights: balance(&matrix).map(|d| 1.0 / d),
             exits,
             rates,
             scan: scan_length(&matrix),
@@ -1848,6 +1852,7 @@ fn without_external(x: &[f64; N]) -> bool {
 
 /// `M x scale`, the next term of a Taylor series from the last
 /// (`scale = h / k`), for a state whose entries from `K` on are zero.
+#[inline(always)]
 fn next_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) -> [f64; N] {
     let mut y = leading_product::<K, K>(columns, x);
     for yi in &mut y[..K] {
@@ -1896,8 +1901,12 @@ fn balance(m: &Mat) -> [f64; N] {
 
 /// The exact solution over a sub-interval of length `h` from `xi` as its
 /// Taylor polynomial in `theta = t / h`: `xi(theta h) = sum_k p_k theta^k`,
-/// `p_k = (M h)^k xi / k!`, to the terms whose remainder
-/// `(|B| h)^n / n! exp(|B| h)` is below [`TAYLOR_TOLERANCE`].
+/// `p_k = (M h)^k xi / k!`, to the terms whose remainder is below
+/// [`TAYLOR_TOLERANCE`] of the state, in the balanced norm: bounded before
+/// by `(|B| h)^n / n! exp(|B| h)`, or after by `|p_n| r / (1 - r)`, `r = |B| h
+/// / (n + 1)` (each term is at most `r` of the last from there on), which
+/// stops where the state moves more slowly than `|B|` allows (about half
+/// the terms for a coil's current).
 struct Expansion {
     p: [[f64; N]; MAX_TERMS],
     len: usize,
@@ -1915,13 +1924,31 @@ impl Expansion {
     }
 
     /// The expansion from `xi` over `h` in place of the last.
-    fn expand(&mut self, m: &Mat, norm: f64, xi: &Vec10, h: f64) {
+    fn expand(&mut self, m: &Mat, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
+        // Where `|B| h` is small the bound before is about as tight: the
+        // loop without the check after then.
+        if norm * h > 0.25 {
+            self.expand_checked::<true>(m, norm, weights, xi, h);
+        } else {
+            self.expand_checked::<false>(m, norm, weights, xi, h);
+        }
+    }
+
+    /// [`Expansion::expand`], the remainder checked after each term too if
+    /// `AFTER`.
+    fn expand_checked<const AFTER: bool>(&mut self, m: &Mat, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
         let columns = &m.data.0;
         let leading = without_external(&xi.data.0[0]);
+        let size = |x: &[f64; N]| (0..N).map(|i| x[i].abs() * weights[i]).fold(0.0, f64::max);
         let x = norm * h;
         let bound = x.exp();
         self.p[0] = xi.data.0[0];
         self.len = 1;
+        let tolerance = if AFTER {
+            TAYLOR_TOLERANCE * size(&self.p[0])
+        } else {
+            0.0
+        };
         // `x^n / n!` for the next `n`.
         let mut remainder = x;
         while self.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
@@ -1933,6 +1960,12 @@ impl Expansion {
             };
             self.len += 1;
             remainder *= x * RECIPROCALS[self.len - 1];
+            if AFTER {
+                let r = x * RECIPROCALS[self.len - 1];
+                if r < 0.5 && size(&self.p[self.len - 1]) * r / (1.0 - r) <= tolerance {
+                    break;
+                }
+            }
         }
     }
 
@@ -2180,7 +2213,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
     let mut total = [0.0; 4];
     let mut e = Expansion::empty();
     for j in 0..count {
-        e.expand(&d.matrix, d.norm, &x, h);
+        e.expand(&d.matrix, d.norm, &d.weights, &x, h);
         let x_end = e.at(1.0);
         let known = end.filter(|_| j + 1 == count);
         let crossed = |g: &Row| row_dot(g, &x_end) > 0.0 || known.is_some_and(|end| row_dot(g, end) > 0.0);
