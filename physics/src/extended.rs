@@ -1905,8 +1905,8 @@ fn balance(m: &Mat) -> [f64; N] {
 /// [`TAYLOR_TOLERANCE`] of the state, in the balanced norm: bounded before
 /// by `(|B| h)^n / n! exp(|B| h)`, or after by `|p_n| r / (1 - r)`, `r = |B| h
 /// / (n + 1)` (each term is at most `r` of the last from there on), which
-/// stops where the state moves more slowly than `|B|` allows (about half
-/// the terms for a coil's current).
+/// stops where the state moves more slowly than `|B|` allows (about 10
+/// terms instead of 23 for a coil's piece behind the battery).
 struct Expansion {
     p: [[f64; N]; MAX_TERMS],
     len: usize,
@@ -2265,10 +2265,10 @@ fn exp(m: &Mat, h: f64) -> Mat {
 /// `G = exp(M h0)^T G1`, taken on a short step `h0` (`|M h0| <= 1/4`, `M`
 /// balanced, which saves doublings where the excitation's or a stop's
 /// entries are large) and doubled back up. The exponential is its Taylor
-/// series to degree 14 (the
-/// next term is below 1e-17 of `|Q| h0`), evaluated by Horner's rule on the
-/// blocks needed only, `exp(M h0)` once for every form, and `Q` of rank two
-/// multiplied as its rows: a sixth of the work of a dense 20 x 20
+/// series to degree 14 (the next term is below 1e-17 of `|Q| h0`),
+/// evaluated by Horner's rule on the blocks needed only, `exp(M h0)` once
+/// for every form, and each `Q`, of rank two, multiplied as its rows: about
+/// 200 000 instructions for a piece of three forms, against 350 000 for an
 /// exponential for each form.
 fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4]) {
     const DEGREE: usize = 14;
