@@ -1088,8 +1088,10 @@ impl ExtendedHarvester {
     }
 
     /// The longest step [`ExtendedHarvester::step`] completes: its pieces are
-    /// bounded, and a piece is at most a twentieth of a radian of the fastest
-    /// oscillation (the stroke on its stiffest stop, or the excitation).
+    /// bounded, and it takes at most a piece for each twentieth of a radian
+    /// of the fastest oscillation (the stroke on its stiffest stop, or the
+    /// excitation), and one for each switch (a guarded piece spans three,
+    /// and is taken again in twentieths where an exit turns back).
     pub fn max_step(&self) -> f64 {
         self.kept_coefficients()
             .map_or_else(|| self.coefficients().longest_step, |c| c.longest_step)
