@@ -1323,6 +1323,7 @@ impl ExtendedHarvester {
         let matrix = self.matrix(c, regime);
         let mut exits = Exits::new();
         self.exit_rows(c, regime, &mut exits);
+        let scales = balance(&matrix);
         let mut rates = [Row::zeros(); MAX_EXITS];
         for (rate, (_, g)) in rates.iter_mut().zip(exits.iter()) {
             *rate = g * matrix;
@@ -1331,8 +1332,8 @@ impl ExtendedHarvester {
             regime,
             r_load,
             matrix,
-            norm: balanced_norm(&matrix),
-            weights: balance(&matrix).map(|d| 1.0 / d),
+            norm: balanced_norm(&matrix, &scales),
+            weights: scales.map(|d| 1.0 / d),
             exits,
             rates,
             scan: scan_length(&matrix),
@@ -1863,11 +1864,10 @@ fn next_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) 
     y
 }
 
-/// The infinity norm of `D^-1 M D`, `D` the [`balance`] of `M`: a bound of
-/// the rate at which the solution turns, in a norm that weighs each state by
-/// its own scale, for the Taylor expansion's remainder.
-fn balanced_norm(m: &Mat) -> f64 {
-    let d = balance(m);
+/// The infinity norm of `D^-1 M D`, `d` the diagonal of `D`, the [`balance`]
+/// of `M`: a bound of the rate at which the solution turns, in a norm that
+/// weighs each state by its own scale, for the Taylor expansion's remainder.
+fn balanced_norm(m: &Mat, d: &[f64; N]) -> f64 {
     (0..N)
         .map(|i| (0..N).map(|j| m[(i, j)].abs() * d[j] / d[i]).sum::<f64>())
         .fold(0.0, f64::max)
