@@ -468,6 +468,9 @@ struct RegimeData {
     /// Each exit's rate `g M`, whose sign shows where `g` turns back.
     rates: [Row; MAX_EXITS],
     scan: f64,
+    /// The energies' integrals as differences of quadratic forms, where
+    /// the regime has them.
+    primitive: Option<Primitive>,
 }
 
 impl Clone for PieceCache {
@@ -1258,6 +1261,17 @@ impl ExtendedHarvester {
         ]
     }
 
+    /// [`Self::forms`] that the energies take: the coil's with a coil only,
+    /// `z' I` for the power flow's loss.
+    fn wanted_forms(&self, c: &Coefficients, regime: Regime) -> [Option<Pairing>; 4] {
+        let wanted = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+        let mut pairings = [None; 4];
+        for ((pairing, form), wanted) in pairings.iter_mut().zip(self.forms(c, regime)).zip(wanted) {
+            *pairing = wanted.then_some(form);
+        }
+        pairings
+    }
+
     /// `exp(M tau)` and `integral v^2`, `integral I^2` (the state's; with an
     /// inductance), the base's work and `integral v I` (the state's) over
     /// `tau` from `xi`, with one Van Loan exponential: the moments
@@ -1287,13 +1301,7 @@ impl ExtendedHarvester {
     #[inline(never)]
     fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key) -> usize {
         let m = self.cache.regime().matrix;
-        // The coil's integrals with a coil only; `z' I` for the power flow's loss.
-        let wanted = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
-        let mut pairings = [None; 4];
-        for ((pairing, form), wanted) in pairings.iter_mut().zip(self.forms(c, regime)).zip(wanted) {
-            *pairing = wanted.then_some(form);
-        }
-        let (phi, grams) = van_loan(&m, &pairings, tau);
+        let (phi, grams) = van_loan(&m, &self.wanted_forms(c, regime), tau);
         let mut forms = [[0.0; 4]; PAIRS];
         for j in 0..N {
             for i in 0..=j {
@@ -1337,6 +1345,7 @@ impl ExtendedHarvester {
             exits,
             rates,
             scan: scan_length(&matrix),
+            primitive: Primitive::new(&matrix, &self.wanted_forms(c, regime), &scales),
         });
     }
 
@@ -1982,6 +1991,18 @@ impl Expansion {
         vector(x)
     }
 
+    /// `xi(theta h) - xi(0)`, by Horner's rule without the constant term:
+    /// rounded relative to the increment, not to the state.
+    fn change(&self, theta: f64) -> [f64; N] {
+        let mut x = [0.0; N];
+        for p in self.p[1..self.len].iter().rev() {
+            for i in 0..N {
+                x[i] = (x[i] + p[i]) * theta;
+            }
+        }
+        x
+    }
+
     /// The coefficients of `g . xi(theta h)`.
     fn along(&self, g: &Row) -> [f64; MAX_TERMS] {
         let mut c = [0.0; MAX_TERMS];
@@ -2214,6 +2235,15 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
     let mut x = *xi;
     let mut total = [0.0; 4];
     let mut e = Expansion::empty();
+    // The energies from the primitive where the regime has one, on the
+    // increment the sub-intervals add up to; else from the series.
+    let primitive = d.primitive.as_ref().filter(|_| without_external(&xi.data.0[0]));
+    let mut change = [0.0; N];
+    let mut add_change = |e: &Expansion, theta: f64| {
+        for (c, dc) in change.iter_mut().zip(e.change(theta)) {
+            *c += dc;
+        }
+    };
     for j in 0..count {
         e.expand(&d.matrix, d.norm, &d.weights, &x, h);
         let x_end = e.at(1.0);
@@ -2235,26 +2265,321 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
             })
             .min_by(|a, b| a.1.total_cmp(&b.1));
         if let Some((exit, theta, at)) = switch {
-            add(&mut total, e.integrals(c, theta, h));
             let tau = if theta == 1.0 && j + 1 == count {
                 length
             } else {
                 (j as f64 + theta) * h
             };
+            let integrals = match primitive {
+                Some(p) => {
+                    add_change(&e, theta);
+                    p.integrals_for(c, &xi.data.0[0], &change, tau)
+                }
+                None => {
+                    add(&mut total, e.integrals(c, theta, h));
+                    total
+                }
+            };
             return Some(Outcome::Exit {
                 exit,
                 tau,
                 at,
-                integrals: total,
+                integrals,
             });
         }
-        add(&mut total, e.integrals(c, 1.0, h));
+        match primitive {
+            Some(_) => add_change(&e, 1.0),
+            None => add(&mut total, e.integrals(c, 1.0, h)),
+        }
         x = x_end;
     }
-    Some(Outcome::Through {
-        end: x,
-        integrals: total,
-    })
+    let integrals = match primitive {
+        Some(p) => p.integrals_for(c, &xi.data.0[0], &change, length),
+        None => total,
+    };
+    Some(Outcome::Through { end: x, integrals })
+}
+
+/// The pairs of the leading `LEAD` entries: the state without the external
+/// input.
+const LEAD_PAIRS: usize = LEAD * (LEAD + 1) / 2;
+
+/// A square block of the leading entries, by rows.
+type Block = [[f64; LEAD]; LEAD];
+
+/// Longest time scale, s, of a [`Primitive`] kept (its forms' largest entry
+/// over their integrand's, in the balanced norm): its integrals round to
+/// about `1e-16` of that times the state's rates, relative; the regimes that
+/// reach it are the undamped ones at or near a resonance, whose integrals
+/// grow secularly (and which the expansions take).
+const LONGEST_PRIMITIVE: f64 = 1e3;
+
+/// A regime's energies in closed form, without the external input: for each
+/// form `Q` (in [`LANES`] order) a `P` and a `K` with `M^T P + P M + K = Q`,
+/// `K` a form that is constant along every solution (`M^T K + K M = 0`: the
+/// excitation's `sin^2 + cos^2` and the constants' products), so that
+/// `integral_0^tau x^T Q x = x(tau)^T P x(tau) - x(0)^T P x(0) + tau x(0)^T K
+/// x(0)`. A piece's energies then cost two forms instead of the products of
+/// its expansion's series. The difference is taken as `dx^T P (x(0) +
+/// x(tau))` on the expansion's own increment `dx`, so that it rounds
+/// relative to the increment and not to the state.
+///
+/// `P` exists where no two eigenvalues of the regime's dynamics (the rod's,
+/// the coil's) add up to 0 and none meets the excitation's `0, +-i w`: a
+/// damped regime. Built in the balanced coordinates of [`balance`], the
+/// dynamic block by two Sylvester equations (as one linear system each),
+/// the excitation's block in closed form; kept if its residual is at
+/// rounding and its time scale below [`LONGEST_PRIMITIVE`].
+#[derive(Clone, Copy, Debug)]
+struct Primitive {
+    /// `P`'s weights of the products `x_i x_j`, `i <= j`, in [`pair`] order
+    /// (off the diagonal both triangles' entries), a lane per form, halved
+    /// (for [`Primitive::integrals`]' products).
+    p: [[f64; 4]; LEAD_PAIRS],
+    /// `K`'s nonzero weights (of the excitation's few pairs) with their pairs.
+    k: [(usize, usize, [f64; 4]); LEAD_PAIRS],
+    k_len: usize,
+}
+
+impl Primitive {
+    /// The primitive of the forms given (zero lanes for the others) in the
+    /// regime of matrix `m`, [`balance`]d by `scales`; `None` where it does
+    /// not exist or would round badly.
+    fn new(m: &Mat, pairings: &[Option<Pairing>; 4], scales: &[f64; N]) -> Option<Self> {
+        // Balanced, the sine and the cosine alike (their block stays a rotation).
+        let mut d = [0.0; LEAD];
+        d.copy_from_slice(&scales[..LEAD]);
+        d[C] = d[S];
+        let mut b: Block = [[0.0; LEAD]; LEAD];
+        for (i, row) in b.iter_mut().enumerate() {
+            for (j, bij) in row.iter_mut().enumerate() {
+                *bij = m[(i, j)] * d[j] / d[i];
+            }
+        }
+        // The excitation: the sine and cosine (a rotation at `w`) and the
+        // constants (zero rows: the 1, a stuck rod's stroke and velocity, a
+        // current that cannot flow); the rest is the dynamics.
+        let w = b[S][C];
+        let only = |i: usize, k: usize| (0..LEAD).all(|j| j == k || b[i][j] == 0.0);
+        let harmonic = w != 0.0;
+        if harmonic && !(only(S, C) && only(C, S) && b[C][S] == -w) {
+            return None;
+        }
+        let (mut dynamic, mut nd) = ([0; LEAD], 0);
+        let (mut excitation, mut ne) = ([0; LEAD], 0);
+        if harmonic {
+            (excitation[0], excitation[1], ne) = (S, C, 2);
+        }
+        for i in (0..LEAD).filter(|&i| !(harmonic && (i == S || i == C))) {
+            if (0..LEAD).all(|j| b[i][j] == 0.0) {
+                (excitation[ne], ne) = (i, ne + 1);
+            } else if i == S || i == C || i == ONE {
+                return None;
+            } else {
+                (dynamic[nd], nd) = (i, nd + 1);
+            }
+        }
+        let (dynamic, excitation) = (&dynamic[..nd], &excitation[..ne]);
+        let block = |rows: &[usize], columns: &[usize], of: &Block| {
+            let mut out: Block = [[0.0; LEAD]; LEAD];
+            for (r, &i) in rows.iter().enumerate() {
+                for (s, &j) in columns.iter().enumerate() {
+                    out[r][s] = of[i][j];
+                }
+            }
+            out
+        };
+        let a = block(dynamic, dynamic, &b);
+        let coupling = block(dynamic, excitation, &b);
+        let e = block(excitation, excitation, &b);
+        let (mut weights_p, mut weights_k) = ([[0.0; 4]; LEAD_PAIRS], [[0.0; 4]; LEAD_PAIRS]);
+        let mut held = [false; LEAD_PAIRS];
+        for (lane, &k) in LANES.iter().enumerate() {
+            let Some((x, y, scale)) = pairings[k] else {
+                continue;
+            };
+            let mut q: Block = [[0.0; LEAD]; LEAD];
+            for (i, row) in q.iter_mut().enumerate() {
+                for (j, qij) in row.iter_mut().enumerate() {
+                    *qij = 0.5 * scale * (x[i] * y[j] + y[i] * x[j]) * d[i] * d[j];
+                }
+            }
+            // A^T P_dd + P_dd A = Q_dd.
+            let p_dd = sylvester(&a, nd, &a, nd, &block(dynamic, dynamic, &q))?;
+            // A^T P_de + P_de E = Q_de - P_dd B.
+            let mut rhs = block(dynamic, excitation, &q);
+            for r in 0..nd {
+                for s in 0..ne {
+                    rhs[r][s] -= (0..nd).map(|t| p_dd[r][t] * coupling[t][s]).sum::<f64>();
+                }
+            }
+            let p_de = sylvester(&a, nd, &e, ne, &rhs)?;
+            // E^T P_ee + P_ee E + K = Q_ee - B^T P_de - P_de^T B =: R.
+            let mut r_ee = block(excitation, excitation, &q);
+            for r in 0..ne {
+                for s in 0..ne {
+                    r_ee[r][s] -= (0..nd)
+                        .map(|t| coupling[t][r] * p_de[t][s] + p_de[t][r] * coupling[t][s])
+                        .sum::<f64>();
+                }
+            }
+            // With `S' = w C`, `C' = -w S` and the constants `u`: the
+            // S^2 - C^2 and S C parts from `d(S C) = w (C^2 - S^2)` and
+            // `d(S^2) = 2 w S C`, the S u and C u parts from `d(C u) = -w S
+            // u` and `d(S u) = w C u`; `S^2 + C^2` and `u u` stay in K.
+            let (mut p_ee, mut k_ee): (Block, Block) = ([[0.0; LEAD]; LEAD], [[0.0; LEAD]; LEAD]);
+            let constants = if harmonic {
+                let (ss, sc, cc) = (r_ee[0][0], r_ee[0][1], r_ee[1][1]);
+                (k_ee[0][0], k_ee[1][1]) = (0.5 * (ss + cc), 0.5 * (ss + cc));
+                p_ee[0][0] = sc / w;
+                (p_ee[0][1], p_ee[1][0]) = ((cc - ss) / (4.0 * w), (cc - ss) / (4.0 * w));
+                for u in 2..ne {
+                    (p_ee[0][u], p_ee[u][0]) = (r_ee[1][u] / w, r_ee[1][u] / w);
+                    (p_ee[1][u], p_ee[u][1]) = (-r_ee[0][u] / w, -r_ee[0][u] / w);
+                }
+                2
+            } else {
+                0
+            };
+            for r in constants..ne {
+                for s in constants..ne {
+                    k_ee[r][s] = r_ee[r][s];
+                }
+            }
+            // The whole P and K, by the leading entries.
+            let (mut p, mut kk): (Block, Block) = ([[0.0; LEAD]; LEAD], [[0.0; LEAD]; LEAD]);
+            for (r, &i) in dynamic.iter().enumerate() {
+                for (s, &j) in dynamic.iter().enumerate() {
+                    p[i][j] = p_dd[r][s];
+                }
+                for (s, &j) in excitation.iter().enumerate() {
+                    (p[i][j], p[j][i]) = (p_de[r][s], p_de[r][s]);
+                }
+            }
+            for (r, &i) in excitation.iter().enumerate() {
+                for (s, &j) in excitation.iter().enumerate() {
+                    (p[i][j], kk[i][j]) = (p_ee[r][s], k_ee[r][s]);
+                }
+            }
+            // At rounding, and not so large that its differences lose the integral.
+            let size = |x: &Block| x.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
+            let (q_size, p_size) = (size(&q), size(&p));
+            let rate = b
+                .iter()
+                .map(|row| row.iter().map(|v| v.abs()).sum::<f64>())
+                .fold(0.0, f64::max);
+            let mut residual = 0.0f64;
+            for i in 0..LEAD {
+                for j in 0..LEAD {
+                    let lyapunov: f64 = (0..LEAD).map(|t| b[t][i] * p[t][j] + p[i][t] * b[t][j]).sum();
+                    residual = residual.max((lyapunov + kk[i][j] - q[i][j]).abs());
+                }
+            }
+            if !(residual <= 1e-12 * (q_size + rate * p_size) && p_size <= LONGEST_PRIMITIVE * q_size) {
+                return None;
+            }
+            for j in 0..LEAD {
+                for i in 0..=j {
+                    let (unscale, both) = (1.0 / (d[i] * d[j]), if i == j { 1.0 } else { 2.0 });
+                    weights_p[pair(i, j)][lane] = 0.5 * p[i][j] * unscale * both;
+                    weights_k[pair(i, j)][lane] = kk[i][j] * unscale * both;
+                    held[pair(i, j)] |= kk[i][j] != 0.0;
+                }
+            }
+        }
+        let (mut k, mut k_len) = ([(0, 0, [0.0; 4]); LEAD_PAIRS], 0);
+        for j in 0..LEAD {
+            for i in (0..=j).filter(|&i| held[pair(i, j)]) {
+                (k[k_len], k_len) = ((i, j, weights_k[pair(i, j)]), k_len + 1);
+            }
+        }
+        Some(Self { p: weights_p, k, k_len })
+    }
+
+    /// The integrals (as [`ExtendedHarvester::integrals`]) of the piece
+    /// from `x` by `change` over `tau`, of the first `L` lanes.
+    fn integrals<const L: usize>(&self, x: &[f64; N], change: &[f64; N], tau: f64) -> [f64; 4] {
+        let mut through = [0.0; LEAD];
+        for i in 0..LEAD {
+            through[i] = x[i] + (x[i] + change[i]);
+        }
+        // Twice x1_i x1_j - x0_i x0_j for every pair, each place a constant.
+        let mut moved = [0.0; LEAD_PAIRS];
+        macro_rules! column {
+            ($j:literal: $($i:literal)*) => {
+                $(moved[pair($i, $j)] = change[$i] * through[$j] + change[$j] * through[$i];)*
+            };
+        }
+        column!(0: 0);
+        column!(1: 0 1);
+        column!(2: 0 1 2);
+        column!(3: 0 1 2 3);
+        column!(4: 0 1 2 3 4);
+        column!(5: 0 1 2 3 4 5);
+        let mut sums = [0.0; L];
+        for (p, moved) in self.p.iter().zip(moved) {
+            for lane in 0..L {
+                sums[lane] += p[lane] * moved;
+            }
+        }
+        for (i, j, k) in &self.k[..self.k_len] {
+            let held = x[*i] * x[*j] * tau;
+            for lane in 0..L {
+                sums[lane] += k[lane] * held;
+            }
+        }
+        let mut integrals = [0.0; 4];
+        for (lane, &sum) in sums.iter().enumerate() {
+            integrals[LANES[lane]] = sum;
+        }
+        integrals
+    }
+
+    /// [`Primitive::integrals`] of the lanes the energies take.
+    fn integrals_for(&self, c: &Coefficients, x: &[f64; N], change: &[f64; N], tau: f64) -> [f64; 4] {
+        // Two lanes or four: whole vectors.
+        if c.l_coil > 0.0 {
+            self.integrals::<4>(x, change, tau)
+        } else {
+            self.integrals::<2>(x, change, tau)
+        }
+    }
+}
+
+/// `X` with `A^T X + X F = R`, `A` of `na` rows and columns, `F` of `nf`
+/// (their blocks' leading entries), as one linear system in `X`'s entries;
+/// `None` if singular.
+fn sylvester(a: &Block, na: usize, f: &Block, nf: usize, r: &Block) -> Option<Block> {
+    // At most 3 x 3 (the rod's two states and the current), and 3 x 3 or 2 x 4 to the excitation.
+    const MOST: usize = 9;
+    let n = na * nf;
+    if n > MOST {
+        return None;
+    }
+    let mut system = SMatrix::<f64, MOST, MOST>::identity();
+    let mut rhs = SMatrix::<f64, MOST, 1>::zeros();
+    let unknown = |i: usize, j: usize| i + j * na;
+    for i in 0..na {
+        for j in 0..nf {
+            let row = unknown(i, j);
+            system[(row, row)] = 0.0;
+            rhs[row] = r[i][j];
+            for k in 0..na {
+                system[(row, unknown(k, j))] += a[k][i];
+            }
+            for k in 0..nf {
+                system[(row, unknown(i, k))] += f[k][j];
+            }
+        }
+    }
+    let x = system.lu().solve(&rhs)?;
+    let mut out: Block = [[0.0; LEAD]; LEAD];
+    for i in 0..na {
+        for j in 0..nf {
+            out[i][j] = x[unknown(i, j)];
+        }
+    }
+    out.iter().flatten().all(|v| v.is_finite()).then_some(out)
 }
 
 fn exp(m: &Mat, h: f64) -> Mat {
@@ -3069,6 +3394,78 @@ mod tests {
         assert!((ratio - expected).abs() < 1e-10 * expected, "{ratio} vs {expected}");
     }
     #[test]
+    fn a_primitive_integrates_its_forms() {
+        // Against Van Loan's moments from the state, over lengths from a
+        // microsecond to 20 steps (the regime's equation, switch or not),
+        // within `assert_integrals_agree`'s bounds.
+        for ext in [STICKY, STOPS, COIL_BATTERY, ALL, POWER_ALL] {
+            let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+            let c = h.coefficients();
+            let used = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+            let mut pieces = Vec::new();
+            for step in 0..3000 {
+                h.regime_data(&c, h.regime);
+                if let Some(primitive) = h.cache.regime().primitive {
+                    let tau = [1e-6, 1e-4, 1e-3, 2e-2][step % 4];
+                    let xi = h.xi_with(&c);
+                    let (phi, exact) = h.integrals(&c, &h.cache.regime().matrix, h.regime, &xi, tau);
+                    let change = phi * xi - xi;
+                    let ours = primitive.integrals_for(&c, &xi.data.0[0], &change.data.0[0], tau);
+                    pieces.push((ours, exact, 1e-9));
+                }
+                h.step(1e-3);
+            }
+            assert!(pieces.len() > 1000, "{ext:?}: {}", pieces.len());
+            assert_integrals_agree(&format!("{ext:?}"), &pieces, used);
+        }
+        // Behind the battery, blocking, the rod is undamped: its energies
+        // grow secularly at the resonance of its own swing, and no primitive
+        // is kept; viscous friction damps it and brings one.
+        let blocking = Regime {
+            slide: 1,
+            stop: 0,
+            clipped: false,
+            conduct: 0,
+            gear: 0,
+            screw: 0,
+        };
+        for (c_v, kept) in [(0.0, false), (50.0, true)] {
+            let mut h = ExtendedHarvester::new(Params::PAPER, Extensions { c_v, ..BATTERY }, Inputs::PAPER.r_load, 0.0);
+            let c = h.coefficients();
+            h.regime_data(&c, blocking);
+            assert_eq!(h.cache.regime().primitive.is_some(), kept, "c_v = {c_v}");
+        }
+    }
+
+    /// A piece's integrals.
+    fn integrals_of(outcome: &Outcome) -> [f64; 4] {
+        match outcome {
+            Outcome::Through { integrals, .. } | Outcome::Exit { integrals, .. } => *integrals,
+        }
+    }
+
+    /// Each piece's integrals `(ours, reference, relative)` within `relative`
+    /// of the reference's, or 1e-9 of the integral's mean over the pieces:
+    /// a primitive's integrals are differences of forms across the regime's
+    /// whole motion (its steady swing, a static offset), and round relative
+    /// to that and not to the piece's own (seen: 6e-11 of the mean; 5e-8 of
+    /// a piece at a reversal, whose `v^2` is 1e-5 of the mean). 1e-9 of the
+    /// mean on each of a run's switches (a tenth of its steps) stays below
+    /// 1e-10 of the run's energies, within the balance's 1e-9.
+    fn assert_integrals_agree(label: &str, pieces: &[([f64; 4], [f64; 4], f64)], used: [bool; 4]) {
+        for k in (0..4).filter(|&k| used[k]) {
+            let mean = pieces.iter().map(|p| p.1[k].abs()).sum::<f64>() / pieces.len().max(1) as f64;
+            for (a, b, relative) in pieces {
+                let error = (a[k] - b[k]).abs();
+                assert!(
+                    error <= relative * b[k].abs() + 1e-9 * mean,
+                    "{label}: integral {k}: {a:?} vs {b:?} (mean {mean:e})"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn taylor_pieces_agree_with_the_exponentials() {
         // A piece from the state at each step's start, a step long (or a scan),
         // two ways: the expansion (to 1e-17 of the state) and the exponentials
@@ -3076,7 +3473,9 @@ mod tests {
         // differ by rounding (seen: 3e-15 of the state, 1.3e-11 of an
         // integral, whose terms may cancel); at a switch by the 1e-13 s of
         // its location times the rates (seen: 1e-11 of the state, 4e-9 of
-        // an integral).
+        // an integral). The integrals twice: from the expansion's series
+        // (checked as said) and from the regime's primitive where it has one
+        // (see `assert_integrals_agree`).
         let scale = |x: &Vec10| x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for ext in [
             STICKY,
@@ -3089,25 +3488,41 @@ mod tests {
             POWER_ALL,
         ] {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
-            let (mut through, mut exits) = (0, 0);
+            let (mut through, mut exits, mut closed) = (0, 0, 0);
+            let mut pieces = Vec::new();
+            // The integrals the energies take: I^2 with a coil, v I with
+            // power flow too.
+            let c = h.coefficients();
+            let used = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
             for _ in 0..2000 {
                 let c = h.coefficients();
                 let xi = h.xi_with(&c);
                 h.regime_data(&c, h.regime);
                 let length = h.cache.regime().scan.min(1e-3);
-                let taylor = march(h.cache.regime(), &c, &xi, length, None).expect("not stiff");
+                let series = {
+                    let mut d = *h.cache.regime();
+                    d.primitive = None;
+                    march(&d, &c, &xi, length, None).expect("not stiff")
+                };
+                let with_primitive = march(h.cache.regime(), &c, &xi, length, None).expect("not stiff");
                 let exact = h.exponential_piece(&c, &xi, length, None);
+                if h.cache.regime().primitive.is_some() {
+                    let relative = if matches!(exact, Outcome::Exit { .. }) {
+                        1e-7
+                    } else {
+                        1e-9
+                    };
+                    pieces.push((integrals_of(&with_primitive), integrals_of(&exact), relative));
+                    closed += 1;
+                }
                 let s = scale(&xi);
-                // The integrals the energies take: I^2 with a coil, v I with
-                // power flow too.
-                let used = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
                 let differ = |a: &[f64; 4], b: &[f64; 4]| {
                     (0..4)
                         .filter(|&k| used[k])
                         .map(|k| (a[k] - b[k]).abs() / b[k].abs().max(1e-300))
                         .fold(0.0, f64::max)
                 };
-                match (taylor, exact) {
+                match (series, exact) {
                     (Outcome::Through { end: a, integrals: ia }, Outcome::Through { end: b, integrals: ib }) => {
                         assert!((a - b).amax() < 1e-13 * s, "{ext:?}: {a} vs {b}");
                         assert!(differ(&ia, &ib) < 1e-9, "{ext:?}: {ia:?} vs {ib:?}");
@@ -3141,6 +3556,13 @@ mod tests {
                 }
                 h.step(1e-3);
             }
+            assert_integrals_agree(&format!("{ext:?}"), &pieces, used);
+            // The primitive takes most pieces but behind the battery (whose
+            // blocking bridge leaves the rod undamped).
+            assert!(
+                closed > if ext.load_type == 2 && ext.c_v == 0.0 { 0 } else { 1000 },
+                "{ext:?}: {closed}"
+            );
             assert!(through > 1000 && exits > 10, "{ext:?}: {through} {exits}");
         }
         // The coil into the resistor through the bridge (R / L = 5e4 / s) is
@@ -3155,6 +3577,7 @@ mod tests {
         };
         let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
         let (mut stiff, mut exits) = (0, 0);
+        let mut pieces = Vec::new();
         for _ in 0..500 {
             let c = h.coefficients();
             let xi = h.xi_with(&c);
@@ -3165,34 +3588,34 @@ mod tests {
                 let s = scale(&xi);
                 let ladder = h.ladder(&c, &xi, length).expect("finite");
                 let exact = h.exponential_piece(&c, &xi, length, None);
-                let differ = |a: &[f64; 4], b: &[f64; 4]| {
-                    (0..3)
-                        .map(|k| (a[k] - b[k]).abs() / b[k].abs().max(1e-300))
-                        .fold(0.0, f64::max)
+                // Its march's rest on the conducting regime's primitive.
+                let relative = if matches!(exact, Outcome::Exit { .. }) {
+                    1e-7
+                } else {
+                    1e-9
                 };
+                pieces.push((integrals_of(&ladder), integrals_of(&exact), relative));
                 match (ladder, exact) {
-                    (Outcome::Through { end: a, integrals: ia }, Outcome::Through { end: b, integrals: ib }) => {
+                    (Outcome::Through { end: a, .. }, Outcome::Through { end: b, .. }) => {
                         assert!((a - b).amax() < 1e-13 * s, "{a} vs {b}");
-                        assert!(differ(&ia, &ib) < 1e-9, "{ia:?} vs {ib:?}");
                     }
                     (
                         Outcome::Exit {
                             exit: ea,
                             tau: ta,
                             at: a,
-                            integrals: ia,
+                            ..
                         },
                         Outcome::Exit {
                             exit: eb,
                             tau: tb,
                             at: b,
-                            integrals: ib,
+                            ..
                         },
                     ) => {
                         assert_eq!(format!("{ea:?}"), format!("{eb:?}"));
                         assert!((ta - tb).abs() <= 2e-13, "{ta} vs {tb}");
                         assert!((a - b).amax() < 1e-9 * s, "{a} vs {b}");
-                        assert!(differ(&ia, &ib) < 1e-7, "{ia:?} vs {ib:?}");
                         exits += 1;
                     }
                     _ => panic!("one crossed, the other not"),
@@ -3200,6 +3623,7 @@ mod tests {
             }
             h.step(1e-3);
         }
+        assert_integrals_agree("coil, bridge", &pieces, [true, true, true, false]);
         assert!(
             stiff > 100 && exits >= 5 && h.switches > 10,
             "{stiff} {exits} {}",
