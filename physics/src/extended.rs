@@ -1462,6 +1462,7 @@ impl ExtendedHarvester {
             }
         };
         let mut xi = self.xi_with(&c);
+        let leading = without_external(&xi.data.0[0]);
         let mut remaining = h;
         let mut switched = false;
         let mut pieces_done = 0.0;
@@ -1500,8 +1501,22 @@ impl ExtendedHarvester {
                 let slot = self.piece(&c, regime, length);
                 let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
                 let d = self.cache.regime();
-                if !any_exit(d, &end) {
-                    if length > d.scan && turns_back(d, &xi, &end) {
+                // Without the external input (whose entries then stay zero
+                // through the step) the exits over the leading entries only.
+                let exit = if leading {
+                    any_exit_first::<LEAD>(d, &end)
+                } else {
+                    any_exit(d, &end)
+                };
+                if !exit {
+                    let turn = || {
+                        if leading {
+                            turns_back::<LEAD>(d, &xi, &end)
+                        } else {
+                            turns_back::<N>(d, &xi, &end)
+                        }
+                    };
+                    if length > d.scan && turn() {
                         // An exit may cross and return within: the piece
                         // again, in scans.
                         let count = (length / d.scan).ceil();
@@ -1727,8 +1742,15 @@ fn vector(x: [f64; N]) -> Vec10 {
 /// `g . x` on plain arrays (nalgebra's product of a row and a column goes
 /// through its general matrix product).
 fn row_dot(g: &Row, x: &Vec10) -> f64 {
+    row_dot_first::<N>(g, x)
+}
+
+/// [`row_dot`] over the first `K` entries: the same bits where the others
+/// of `x` are zero (each adds a zero to the sum).
+#[inline(always)]
+fn row_dot_first<const K: usize>(g: &Row, x: &Vec10) -> f64 {
     let (g, x) = (&g.data.0, &x.data.0[0]);
-    (0..N).map(|i| g[i][0] * x[i]).sum()
+    (0..K).map(|i| g[i][0] * x[i]).sum()
 }
 
 /// The matrix `scale (a^T b + b^T a) / 2` of a quadratic form as the rows it
@@ -1760,16 +1782,22 @@ const GUARDED: f64 = 3.0;
 
 /// Whether an exit's rate `g M xi` falls from > 0 at `start` to < 0 at
 /// `end`: `g` has a maximum between them.
-fn turns_back(d: &RegimeData, start: &Vec10, end: &Vec10) -> bool {
+fn turns_back<const K: usize>(d: &RegimeData, start: &Vec10, end: &Vec10) -> bool {
     d.rates[..d.exits.len]
         .iter()
-        .any(|r| row_dot(r, start) > 0.0 && row_dot(r, end) < 0.0)
+        .any(|r| row_dot_first::<K>(r, start) > 0.0 && row_dot_first::<K>(r, end) < 0.0)
 }
 
 /// Whether an exit holds at `x`: the regime is left.
 #[inline(always)]
 fn any_exit(d: &RegimeData, x: &Vec10) -> bool {
-    d.exits.iter().any(|(_, g)| row_dot(g, x) > 0.0)
+    any_exit_first::<N>(d, x)
+}
+
+/// [`any_exit`] for a state whose entries from `K` on are zero.
+#[inline(always)]
+fn any_exit_first<const K: usize>(d: &RegimeData, x: &Vec10) -> bool {
+    d.exits.iter().any(|(_, g)| row_dot_first::<K>(g, x) > 0.0)
 }
 
 /// Where `g . xi(tau)` crosses 0 upwards in `(0, length]`, given that it is
