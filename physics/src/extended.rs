@@ -15,8 +15,11 @@
 //! matrices are cached. A piece that switches, and the rest of its step, are
 //! taken on the solution's Taylor expansion instead (`xi(t) = sum (M t)^k xi /
 //! k!`, truncated below 1e-17 of the state in the balanced norm of `M`): the
-//! exit is then a scalar polynomial, and every energy, a product of two rows
-//! with the state, the integral of a product of two polynomials. Regimes too
+//! exit is then a scalar polynomial, and every energy the difference of the
+//! regime's primitive at both ends (a quadratic form `P` with `M^T P + P M =
+//! Q` less a form constant along the excitation; see `Primitive`) or,
+//! where an undamped regime has none, the integral of a product of two
+//! polynomials. Regimes too
 //! stiff for a few expansions (a coil's `R / L` into the resistor) take
 //! cached exponentials of halved lengths down to where an expansion reaches.
 //!
