@@ -450,6 +450,10 @@ struct PieceCache {
     current: usize,
     /// The coefficients, for the load they were made for.
     coefficients: Option<(u64, Coefficients)>,
+    /// A march's expansion, kept rather than zeroed for each (1.9 kB);
+    /// written before it is read, so that what it holds between marches
+    /// does not matter.
+    expansion: Expansion,
 }
 
 /// How many regimes' data are kept: the regimes a run goes through in turn.
@@ -554,6 +558,11 @@ impl PieceCache {
     /// The data of the regime last made by [`ExtendedHarvester::regime_data`].
     fn regime(&self) -> &RegimeData {
         &self.regimes[self.current]
+    }
+
+    /// [`PieceCache::regime`] and the expansion, for [`march`].
+    fn march_parts(&mut self) -> (&RegimeData, &mut Expansion) {
+        (&self.regimes[self.current], &mut self.expansion)
     }
 
     /// Makes `regime`'s data (for `r_load`) the current, if kept.
@@ -1397,7 +1406,8 @@ impl ExtendedHarvester {
                             (x, done) = (mid, done + rung);
                         }
                     }
-                    let outcome = march(self.cache.regime(), c, &x, rung, Some(&end))?;
+                    let (d, e) = self.cache.march_parts();
+                    let outcome = march(d, c, &x, rung, Some(&end), e)?;
                     return Some(outcome.after(done, total));
                 }
             }
@@ -1410,7 +1420,8 @@ impl ExtendedHarvester {
                 integrals: total,
             });
         }
-        Some(march(self.cache.regime(), c, &x, rest, None)?.after(done, total))
+        let (d, e) = self.cache.march_parts();
+        Some(march(d, c, &x, rest, None, e)?.after(done, total))
     }
 
     /// The piece of the cached regime by exponentials (Van Loan's moments,
@@ -1499,7 +1510,6 @@ impl ExtendedHarvester {
                 pieces_done += 1.0;
                 (unit, true, pieces_done >= pieces)
             };
-            let d = self.cache.regime();
             let outcome = if cached {
                 let slot = self.piece(&c, regime, length);
                 let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
@@ -1535,14 +1545,16 @@ impl ExtendedHarvester {
                     }
                     continue;
                 }
-                match march(d, &c, &xi, length, Some(&end)) {
+                let (d, e) = self.cache.march_parts();
+                match march(d, &c, &xi, length, Some(&end), e) {
                     Some(outcome) => outcome,
                     None => self
                         .ladder(&c, &xi, length)
                         .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals)))),
                 }
             } else {
-                match march(d, &c, &xi, length, None) {
+                let (d, e) = self.cache.march_parts();
+                match march(d, &c, &xi, length, None, e) {
                     Some(outcome) => outcome,
                     None => self
                         .ladder(&c, &xi, length)
@@ -1830,7 +1842,7 @@ fn locate(m: &Mat, xi: &Vec10, g: &Row, length: f64, end: &Vec10) -> (f64, Vec10
         };
         length * (g * (m * x))[0]
     };
-    let hi = bracket((g * xi)[0], (g * end)[0], WIDTH / length, value, rate);
+    let hi = bracket((g * xi)[0], (g * end)[0], WIDTH / length, None, value, rate);
     (hi * length, at_hi)
 }
 
@@ -1949,9 +1961,19 @@ fn balance(m: &Mat) -> [f64; N] {
 /// / (n + 1)` (each term is at most `r` of the last from there on), which
 /// stops where the state moves more slowly than `|B|` allows (about 10
 /// terms instead of 23 for a coil's piece behind the battery).
+#[derive(Debug)]
 struct Expansion {
     p: [[f64; N]; MAX_TERMS],
     len: usize,
+    /// Without the external input: every term's entries from `LEAD` on are
+    /// zero, and the sums below skip them (the same bits).
+    leading: bool,
+}
+
+impl Default for Expansion {
+    fn default() -> Self {
+        Self::empty()
+    }
 }
 
 impl Expansion {
@@ -1962,6 +1984,7 @@ impl Expansion {
         Self {
             p: [[0.0; N]; MAX_TERMS],
             len: 0,
+            leading: false,
         }
     }
 
@@ -1981,7 +2004,9 @@ impl Expansion {
     fn expand_checked<const AFTER: bool>(&mut self, m: &Mat, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
         let columns = &m.data.0;
         let leading = without_external(&xi.data.0[0]);
-        let size = |x: &[f64; N]| (0..N).map(|i| x[i].abs() * weights[i]).fold(0.0, f64::max);
+        self.leading = leading;
+        let entries = if leading { LEAD } else { N };
+        let size = |x: &[f64; N]| (0..entries).map(|i| x[i].abs() * weights[i]).fold(0.0, f64::max);
         let x = norm * h;
         let bound = x.exp();
         self.p[0] = xi.data.0[0];
@@ -2013,9 +2038,17 @@ impl Expansion {
 
     /// The state at `theta`, by Horner's rule.
     fn at(&self, theta: f64) -> Vec10 {
+        if self.leading {
+            self.at_first::<LEAD>(theta)
+        } else {
+            self.at_first::<N>(theta)
+        }
+    }
+
+    fn at_first<const K: usize>(&self, theta: f64) -> Vec10 {
         let mut x = self.p[self.len - 1];
         for p in self.p[..self.len - 1].iter().rev() {
-            for i in 0..N {
+            for i in 0..K {
                 x[i] = x[i] * theta + p[i];
             }
         }
@@ -2025,9 +2058,17 @@ impl Expansion {
     /// `xi(theta h) - xi(0)`, by Horner's rule without the constant term:
     /// rounded relative to the increment, not to the state.
     fn change(&self, theta: f64) -> [f64; N] {
+        if self.leading {
+            self.change_first::<LEAD>(theta)
+        } else {
+            self.change_first::<N>(theta)
+        }
+    }
+
+    fn change_first<const K: usize>(&self, theta: f64) -> [f64; N] {
         let mut x = [0.0; N];
         for p in self.p[1..self.len].iter().rev() {
-            for i in 0..N {
+            for i in 0..K {
                 x[i] = (x[i] + p[i]) * theta;
             }
         }
@@ -2036,9 +2077,17 @@ impl Expansion {
 
     /// The coefficients of `g . xi(theta h)`.
     fn along(&self, g: &Row) -> [f64; MAX_TERMS] {
+        if self.leading {
+            self.along_first::<LEAD>(g)
+        } else {
+            self.along_first::<N>(g)
+        }
+    }
+
+    fn along_first<const K: usize>(&self, g: &Row) -> [f64; MAX_TERMS] {
         let mut c = [0.0; MAX_TERMS];
         for (ck, p) in c.iter_mut().zip(&self.p[..self.len]) {
-            *ck = (0..N).map(|i| g[i] * p[i]).sum();
+            *ck = (0..K).map(|i| g[i] * p[i]).sum();
         }
         c
     }
@@ -2134,10 +2183,15 @@ impl Expansion {
     fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10) {
         let c = self.along(g);
         let (g0, g1) = (c[0], row_dot(g, at_one));
+        // The derivative's coefficients, once.
+        let mut derivative = [0.0; MAX_TERMS];
+        for k in 1..self.len {
+            derivative[k - 1] = k as f64 * c[k];
+        }
         let rate = |t: f64| {
             let mut r = 0.0;
-            for k in (1..self.len).rev() {
-                r = r * t + k as f64 * c[k];
+            for k in (0..self.len - 1).rev() {
+                r = r * t + derivative[k];
             }
             r
         };
@@ -2150,14 +2204,15 @@ impl Expansion {
             }
             r
         };
-        let hi = bracket(g0, g1, width, scalar, rate);
+        let hi = bracket(g0, g1, width, None, scalar, rate);
         if hi < 1.0 {
             let x = self.at(hi);
             if row_dot(g, &x) > 0.0 {
                 return (hi, x);
             }
         }
-        let hi = bracket(g0, g1, width, |t| row_dot(g, &self.at(t)), rate);
+        // From the scalar's crossing, a width or two from the state's.
+        let hi = bracket(g0, g1, width, Some(hi), |t| row_dot(g, &self.at(t)), rate);
         let x = if hi < 1.0 { self.at(hi) } else { *at_one };
         (hi, x)
     }
@@ -2165,11 +2220,19 @@ impl Expansion {
 
 /// The end of a bracket of `width` in `(0, 1]` about the upward crossing of
 /// `value` (<= 0 at 0, `g0`, and > 0 at 1, `g1`), where `value` is > 0 (or
-/// 1): Newton's method with `rate`, kept inside the bracket by bisection,
-/// and once converged closed by probing just across the root.
-fn bracket(g0: f64, g1: f64, width: f64, mut value: impl FnMut(f64) -> f64, rate: impl Fn(f64) -> f64) -> f64 {
+/// 1): Newton's method with `rate` from `start` (else the chord's root),
+/// kept inside the bracket by bisection, and once converged closed by
+/// probing just across the root.
+fn bracket(
+    g0: f64,
+    g1: f64,
+    width: f64,
+    start: Option<f64>,
+    mut value: impl FnMut(f64) -> f64,
+    rate: impl Fn(f64) -> f64,
+) -> f64 {
     let (mut lo, mut hi) = (0.0, 1.0);
-    let mut t = ((-g0) / (g1 - g0)).clamp(0.0, 1.0);
+    let mut t = start.unwrap_or((-g0) / (g1 - g0)).clamp(0.0, 1.0);
     for _ in 0..200 {
         if hi - lo <= width {
             break;
@@ -2253,7 +2316,14 @@ impl Outcome {
 /// `end` (a cached piece's end state, outside the regime), the last
 /// sub-interval takes the exits that hold there as crossed. `None` when the
 /// regime is too stiff for a few sub-intervals.
-fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<&Vec10>) -> Option<Outcome> {
+fn march(
+    d: &RegimeData,
+    c: &Coefficients,
+    xi: &Vec10,
+    length: f64,
+    end: Option<&Vec10>,
+    e: &mut Expansion,
+) -> Option<Outcome> {
     const WIDTH: f64 = 1e-13;
     // Sub-intervals of at most a scan, at whose ends the exits are watched.
     let count = (d.norm * length / TAYLOR_REACH).max(length / d.scan).ceil().max(1.0);
@@ -2265,7 +2335,6 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
     let h = length / count as f64;
     let mut x = *xi;
     let mut total = [0.0; 4];
-    let mut e = Expansion::empty();
     // The energies from the primitive where the regime has one, on the
     // increment the sub-intervals add up to; else from the series.
     let primitive = d.primitive.as_ref().filter(|_| without_external(&xi.data.0[0]));
@@ -2303,7 +2372,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
             };
             let integrals = match primitive {
                 Some(p) => {
-                    add_change(&e, theta);
+                    add_change(e, theta);
                     p.integrals_for(c, &xi.data.0[0], &change, tau)
                 }
                 None => {
@@ -2319,7 +2388,7 @@ fn march(d: &RegimeData, c: &Coefficients, xi: &Vec10, length: f64, end: Option<
             });
         }
         match primitive {
-            Some(_) => add_change(&e, 1.0),
+            Some(_) => add_change(e, 1.0),
             None => add(&mut total, e.integrals(c, 1.0, h)),
         }
         x = x_end;
@@ -3533,9 +3602,10 @@ mod tests {
                 let series = {
                     let mut d = *h.cache.regime();
                     d.primitive = None;
-                    march(&d, &c, &xi, length, None).expect("not stiff")
+                    march(&d, &c, &xi, length, None, &mut Expansion::empty()).expect("not stiff")
                 };
-                let with_primitive = march(h.cache.regime(), &c, &xi, length, None).expect("not stiff");
+                let (d, e) = h.cache.march_parts();
+                let with_primitive = march(d, &c, &xi, length, None, e).expect("not stiff");
                 let exact = h.exponential_piece(&c, &xi, length, None);
                 if h.cache.regime().primitive.is_some() {
                     let relative = if matches!(exact, Outcome::Exit { .. }) {
@@ -3614,7 +3684,8 @@ mod tests {
             let xi = h.xi_with(&c);
             h.regime_data(&c, h.regime);
             let length = h.cache.regime().scan.min(1e-3);
-            if march(h.cache.regime(), &c, &xi, length, None).is_none() {
+            let (d, e) = h.cache.march_parts();
+            if march(d, &c, &xi, length, None, e).is_none() {
                 stiff += 1;
                 let s = scale(&xi);
                 let ladder = h.ladder(&c, &xi, length).expect("finite");
