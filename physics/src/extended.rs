@@ -401,6 +401,10 @@ struct Piece {
     /// The current is a state that moves (a coil, the bridge conducting):
     /// else from 0 it stays 0.
     current_moves: bool,
+    /// Its forms hold the leading entries' pairs only (from the regime's
+    /// primitive, for a state without the external input), until a state
+    /// with the external input completes them from Van Loan's.
+    leading_only: bool,
 }
 
 /// The pairs `(i, j)`, `i <= j`, of the state's entries.
@@ -553,6 +557,10 @@ impl PieceCache {
 
     fn piece(&self, slot: usize) -> &Piece {
         &self.pieces[slot]
+    }
+
+    fn piece_mut(&mut self, slot: usize) -> &mut Piece {
+        &mut self.pieces[slot]
     }
 
     /// The data of the regime last made by [`ExtendedHarvester::regime_data`].
@@ -1291,7 +1299,7 @@ impl ExtendedHarvester {
     /// form is its integral.
     fn integrals(&self, c: &Coefficients, m: &Mat, regime: Regime, xi: &Vec10, tau: f64) -> (Mat, [f64; 4]) {
         let moments = Some((xi.transpose(), xi.transpose(), 1.0));
-        let (phi_t, [w, ..]) = van_loan(&m.transpose(), &[moments, None, None, None], tau);
+        let (phi_t, [w, ..], _) = van_loan(&m.transpose(), &[moments, None, None, None], tau);
         let integrals = self
             .forms(c, regime)
             .map(|(a, b, scale)| symmetric(&a, &b).component_mul(&w).sum() * scale);
@@ -1300,28 +1308,41 @@ impl ExtendedHarvester {
 
     /// The cache slot of the piece of the cached regime's data (`regime`) of
     /// length `tau`, made if new.
-    fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64) -> usize {
+    /// `external`: for a state with the external input, whose forms need
+    /// every pair.
+    fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, external: bool) -> usize {
         let key = [regime.packed(), tau.to_bits(), self.r_load.to_bits()];
         if let Some(slot) = self.cache.find(&key) {
+            if external && self.cache.piece(slot).leading_only {
+                self.complete_piece(c, regime, tau, slot);
+            }
             return slot;
         }
-        self.new_piece(c, regime, tau, key)
+        self.new_piece(c, regime, tau, key, external)
     }
 
     // Out of line: a step that finds its piece keeps a small frame.
     #[cold]
     #[inline(never)]
-    fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key) -> usize {
-        let m = self.cache.regime().matrix;
-        let (phi, grams) = van_loan(&m, &self.wanted_forms(c, regime), tau);
+    fn new_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, key: Key, external: bool) -> usize {
+        let d = self.cache.regime();
+        let (m, primitive) = (d.matrix, d.primitive);
+        // A regime with a primitive takes its leading pairs' forms from it
+        // (an exponential, not Van Loan's of twice the size), and the rest,
+        // where needed, from Van Loan's.
+        let leading_only = primitive.is_some() && !external;
+        let pairings = if leading_only {
+            [None; 4]
+        } else {
+            self.wanted_forms(c, regime)
+        };
+        let (phi, grams, increment) = van_loan(&m, &pairings, tau);
         let mut forms = [[0.0; 4]; PAIRS];
-        for j in 0..N {
-            for i in 0..=j {
-                for (lane, &k) in LANES.iter().enumerate() {
-                    let g = &grams[k];
-                    forms[pair(i, j)][lane] = if i == j { g[(i, i)] } else { g[(i, j)] + g[(j, i)] };
-                }
-            }
+        if !leading_only {
+            gram_forms(&grams, &mut forms);
+        }
+        if let Some(primitive) = primitive {
+            primitive.leading_forms(&increment, tau, &mut forms);
         }
         let current_moves = c.l_coil > 0.0 && regime.conduct != 0;
         self.cache.insert(
@@ -1330,8 +1351,24 @@ impl ExtendedHarvester {
                 phi: phi.data.0,
                 forms,
                 current_moves,
+                leading_only,
             },
         )
+    }
+
+    /// The pairs with the external input of the piece in `slot`, which had
+    /// the leading ones only: the same exponential and leading forms as if
+    /// made with every pair at once.
+    #[cold]
+    #[inline(never)]
+    fn complete_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, slot: usize) {
+        let m = self.cache.regime().matrix;
+        let (_, grams, _) = van_loan(&m, &self.wanted_forms(c, regime), tau);
+        let mut forms = [[0.0; 4]; PAIRS];
+        gram_forms(&grams, &mut forms);
+        let piece = self.cache.piece_mut(slot);
+        piece.forms[LEAD_PAIRS..].copy_from_slice(&forms[LEAD_PAIRS..]);
+        piece.leading_only = false;
     }
 
     /// Makes the cache's regime data `regime`'s, unless it is already.
@@ -1381,10 +1418,11 @@ impl ExtendedHarvester {
             return None;
         }
         let (mut x, mut done, mut total) = (*xi, 0.0, [0.0; 4]);
+        let external = !without_external(&xi.data.0[0]);
         let mut rung = unit;
         while length - done > reach {
             if length - done >= rung {
-                let slot = self.piece(c, regime, rung);
+                let slot = self.piece(c, regime, rung, external);
                 let (mut end, integrals) = apply(self.cache.piece(slot), c, &x);
                 if !any_exit(self.cache.regime(), &end) {
                     add(&mut total, integrals);
@@ -1397,7 +1435,7 @@ impl ExtendedHarvester {
                     // first half whose end an exit holds at.
                     while rung > reach {
                         rung *= 0.5;
-                        let slot = self.piece(c, regime, rung);
+                        let slot = self.piece(c, regime, rung, external);
                         let (mid, integrals) = apply(self.cache.piece(slot), c, &x);
                         if any_exit(self.cache.regime(), &mid) {
                             end = mid;
@@ -1511,7 +1549,7 @@ impl ExtendedHarvester {
                 (unit, true, pieces_done >= pieces)
             };
             let outcome = if cached {
-                let slot = self.piece(&c, regime, length);
+                let slot = self.piece(&c, regime, length, !leading);
                 let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
                 let d = self.cache.regime();
                 // Without the external input (whose entries then stay zero
@@ -1692,6 +1730,18 @@ impl ExtendedHarvester {
     pub fn balance(&self, stored_at_start: f64) -> f64 {
         let e = &self.energies;
         e.e_load + e.e_int + e.e_friction + e.e_stop + e.e_diode + e.e_bat + self.stored_energy() - stored_at_start
+    }
+}
+
+/// Van Loan's Gram matrices (by integral) as a piece's forms.
+fn gram_forms(grams: &[Mat; 4], forms: &mut [[f64; 4]; PAIRS]) {
+    for j in 0..N {
+        for i in 0..=j {
+            for (lane, &k) in LANES.iter().enumerate() {
+                let g = &grams[k];
+                forms[pair(i, j)][lane] = if i == j { g[(i, i)] } else { g[(i, j)] + g[(j, i)] };
+            }
+        }
     }
 }
 
@@ -2596,6 +2646,52 @@ impl Primitive {
         Some(Self { p: weights_p, k, k_len })
     }
 
+    /// A piece's forms (as [`Piece::forms`]) of the leading pairs over `tau`,
+    /// given `E = exp(M tau) - 1` (as [`van_loan`] keeps it, apart): the
+    /// Gram matrix `phi^T P phi - P + tau K` of each form as `E^T (P + P E)
+    /// + P E + tau K`, of terms as small as `E` over a short piece rather
+    /// than of the size of `P`.
+    // Both triangles of each block are filled by their indices.
+    #[allow(clippy::needless_range_loop)]
+    fn leading_forms(&self, increment: &Mat, tau: f64, forms: &mut [[f64; 4]; PAIRS]) {
+        let mut e: Block = [[0.0; LEAD]; LEAD];
+        for (i, row) in e.iter_mut().enumerate() {
+            for (j, eij) in row.iter_mut().enumerate() {
+                *eij = increment[(i, j)];
+            }
+        }
+        for lane in 0..4 {
+            let (mut p, mut k): (Block, Block) = ([[0.0; LEAD]; LEAD], [[0.0; LEAD]; LEAD]);
+            for j in 0..LEAD {
+                for i in 0..=j {
+                    // The weights are halved, off the diagonal both triangles'.
+                    let w = self.p[pair(i, j)][lane];
+                    let v = if i == j { 2.0 * w } else { w };
+                    (p[i][j], p[j][i]) = (v, v);
+                }
+            }
+            for &(i, j, weights) in &self.k[..self.k_len] {
+                let v = if i == j { weights[lane] } else { 0.5 * weights[lane] };
+                (k[i][j], k[j][i]) = (v, v);
+            }
+            let mut pe: Block = [[0.0; LEAD]; LEAD];
+            for i in 0..LEAD {
+                for j in 0..LEAD {
+                    pe[i][j] = (0..LEAD).map(|t| p[i][t] * e[t][j]).sum();
+                }
+            }
+            let gram = |i: usize, j: usize| -> f64 {
+                let outer: f64 = (0..LEAD).map(|t| e[t][i] * (p[t][j] + pe[t][j])).sum();
+                outer + pe[i][j] + tau * k[i][j]
+            };
+            for j in 0..LEAD {
+                for i in 0..=j {
+                    forms[pair(i, j)][lane] = if i == j { gram(i, i) } else { gram(i, j) + gram(j, i) };
+                }
+            }
+        }
+    }
+
     /// The integrals (as [`ExtendedHarvester::integrals`]) of the piece
     /// from `x` by `change` over `tau`, of the first `L` lanes.
     fn integrals<const L: usize>(&self, x: &[f64; N], change: &[f64; N], tau: f64) -> [f64; 4] {
@@ -2697,7 +2793,7 @@ fn exp(m: &Mat, h: f64) -> Mat {
 /// for every form, and each `Q`, of rank two, multiplied as its rows: about
 /// 200 000 instructions for a piece of three forms, against 350 000 for an
 /// exponential for each form.
-fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4]) {
+fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4], Mat) {
     const DEGREE: usize = 14;
     // exp(M t) = D exp(B t) D^-1 for B = D^-1 M D, and a form's Gram
     // D^-1 G_B D^-1, G_B that of `D Q D`, whose rows are the rows times D.
@@ -2722,6 +2818,9 @@ fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4
     let (p, r) = (-m.transpose() * h0, m * h0);
     // T <- I + C T / k, C = [[p, Q h0], [0, r]], T = [[., b], [0, d]] for each form.
     let (mut b, mut d) = ([Mat::zeros(); 4], Mat::identity());
+    // `exp(M h0) - 1`, apart: small over a short piece, where the
+    // exponential itself rounds it to its own ulp.
+    let mut increment = Mat::zeros();
     for k in (1..=DEGREE).rev() {
         let inv = 1.0 / k as f64;
         for (b, pairing) in b.iter_mut().zip(pairings) {
@@ -2732,7 +2831,11 @@ fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4
                 *b = (p * *b + qd) * inv;
             }
         }
-        d = r * d * inv + Mat::identity();
+        let rest = r * d * inv;
+        if k == 1 {
+            increment = rest;
+        }
+        d = rest + Mat::identity();
     }
     let mut phi = d;
     let mut grams = [Mat::zeros(); 4];
@@ -2747,9 +2850,15 @@ fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4
                 *gram += phi.transpose() * *gram * phi;
             }
         }
+        // (1 + E)^2 - 1 = 2 E + E^2.
+        increment = increment * increment + increment * 2.0;
         phi *= phi;
     }
-    (scale * phi * unscale, grams.map(|g| unscale * g * unscale))
+    (
+        scale * phi * unscale,
+        grams.map(|g| unscale * g * unscale),
+        scale * increment * unscale,
+    )
 }
 
 #[cfg(test)]
@@ -3512,12 +3621,38 @@ mod tests {
                     let change = phi * xi - xi;
                     let ours = primitive.integrals_for(&c, &xi.data.0[0], &change.data.0[0], tau);
                     pieces.push((ours, exact, 1e-9));
+                    // A cached piece's forms from it too.
+                    let slot = h.piece(&c, h.regime, tau, false);
+                    assert!(h.cache.piece(slot).leading_only);
+                    let (_, cached) = apply(h.cache.piece(slot), &c, &xi);
+                    pieces.push((cached, exact, 1e-9));
                 }
                 h.step(1e-3);
             }
             assert!(pieces.len() > 1000, "{ext:?}: {}", pieces.len());
             assert_integrals_agree(&format!("{ext:?}"), &pieces, used);
         }
+        // A piece made for the leading entries and completed for the
+        // external input holds the same bits as one made for both at once,
+        // in a fresh instance: a function of its key alone.
+        let mut h = ExtendedHarvester::new(Params::PAPER, ALL, Inputs::PAPER.r_load, 0.0);
+        let c = h.coefficients();
+        h.regime_data(&c, h.regime);
+        let slot = h.piece(&c, h.regime, 1e-3, false);
+        let leading = *h.cache.piece(slot);
+        assert!(leading.leading_only);
+        let slot = h.piece(&c, h.regime, 1e-3, true);
+        let completed = *h.cache.piece(slot);
+        let mut fresh = ExtendedHarvester::new(Params::PAPER, ALL, Inputs::PAPER.r_load, 0.0);
+        fresh.regime_data(&c, fresh.regime);
+        let slot = fresh.piece(&c, fresh.regime, 1e-3, true);
+        let whole = *fresh.cache.piece(slot);
+        assert!(!completed.leading_only && !whole.leading_only);
+        assert_eq!(leading.phi, whole.phi);
+        assert_eq!(completed.phi, whole.phi);
+        assert_eq!(leading.forms[..LEAD_PAIRS], whole.forms[..LEAD_PAIRS]);
+        assert_eq!(completed.forms, whole.forms);
+        assert!(whole.forms[LEAD_PAIRS..].iter().flatten().any(|&w| w != 0.0));
         // Behind the battery, blocking, the rod is undamped: its energies
         // grow secularly at the resonance of its own swing, and no primitive
         // is kept; viscous friction damps it and brings one.
