@@ -1312,13 +1312,31 @@ impl ExtendedHarvester {
     /// every pair.
     fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, external: bool) -> usize {
         let key = [regime.packed(), tau.to_bits(), self.r_load.to_bits()];
-        if let Some(slot) = self.cache.find(&key) {
-            if external && self.cache.piece(slot).leading_only {
-                self.complete_piece(c, regime, tau, slot);
-            }
-            return slot;
+        match self.cache.find(&key) {
+            Some(slot) if !(external && self.cache.piece(slot).leading_only) => slot,
+            found => self.new_or_completed_piece(c, regime, tau, key, external, found),
         }
-        self.new_piece(c, regime, tau, key, external)
+    }
+
+    /// [`Self::piece`] where it is new or lacks the external input's pairs.
+    #[cold]
+    #[inline(never)]
+    fn new_or_completed_piece(
+        &mut self,
+        c: &Coefficients,
+        regime: Regime,
+        tau: f64,
+        key: Key,
+        external: bool,
+        found: Option<usize>,
+    ) -> usize {
+        match found {
+            Some(slot) => {
+                self.complete_piece(c, regime, tau, slot);
+                slot
+            }
+            None => self.new_piece(c, regime, tau, key, external),
+        }
     }
 
     // Out of line: a step that finds its piece keeps a small frame.
