@@ -3152,13 +3152,16 @@ mod tests {
             ("power and battery", POWER_BATTERY),
             ("power, coil and battery", POWER_COIL_BATTERY),
             ("power and all", POWER_ALL),
+            // Light viscous friction behind the battery: the blocking rod's
+            // primitive at a long time scale, whose differences round most.
+            ("light viscous and battery", Extensions { c_v: 10.0, ..BATTERY }),
         ] {
             let (error, h) = imbalance(ext);
             assert!(error < 1e-9, "{name}: {error:e} of E_in = {}", h.energies.e_in);
             let e = h.energies;
             // Each extension's own sink takes energy.
             let sink = match name {
-                "viscous" | "sticky" => e.e_friction,
+                "viscous" | "sticky" | "light viscous and battery" => e.e_friction,
                 "stops" => e.e_stop,
                 "bridge" => e.e_diode,
                 "battery" | "coil and battery" => e.e_bat,
@@ -3168,6 +3171,9 @@ mod tests {
                 _ => e.e_load,
             };
             assert!(sink > 0.0, "{name}: {e:?}");
+            if name == "light viscous and battery" {
+                assert!(h.cache.regimes.iter().all(|d| d.primitive.is_some()), "{name}");
+            }
         }
     }
 
