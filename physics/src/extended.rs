@@ -3634,7 +3634,7 @@ mod tests {
         for ext in [STICKY, STOPS, COIL_BATTERY, ALL, POWER_ALL] {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
             let c = h.coefficients();
-            let used = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+            let used = h.wanted_forms(&c, h.regime).map(|form| form.is_some());
             let mut pieces = Vec::new();
             for step in 0..3000 {
                 h.regime_data(&c, h.regime);
@@ -3749,10 +3749,10 @@ mod tests {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
             let (mut through, mut exits, mut closed) = (0, 0, 0);
             let mut pieces = Vec::new();
-            // The integrals the energies take: I^2 with a coil, v I with
-            // power flow too.
+            // The integrals the energies take (I^2 with a coil, v I with
+            // power flow too): the stepper's own choice.
             let c = h.coefficients();
-            let used = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+            let used = h.wanted_forms(&c, h.regime).map(|form| form.is_some());
             for _ in 0..2000 {
                 let c = h.coefficients();
                 let xi = h.xi_with(&c);
