@@ -482,7 +482,15 @@ struct RegimeData {
     /// The energies' integrals as differences of quadratic forms, where
     /// the regime has them.
     primitive: Option<Primitive>,
+    /// The length (its bits) and the slot of the regime's piece found
+    /// last: from step to step a regime takes the same piece, which is
+    /// then found without a search. [`NO_PIECE`] when none is, or its slot
+    /// was given to another piece.
+    last_piece: (u64, usize),
 }
+
+/// [`RegimeData::last_piece`] of none: the bits of a NaN, never a length.
+const NO_PIECE: (u64, usize) = (u64::MAX, 0);
 
 impl Clone for PieceCache {
     fn clone(&self) -> Self {
@@ -549,6 +557,11 @@ impl PieceCache {
             let slot = self.next;
             (self.keys[slot], self.pieces[slot]) = (key, piece);
             self.next = (slot + 1) % CACHE_CAPACITY;
+            for d in &mut self.regimes {
+                if d.last_piece.1 == slot {
+                    d.last_piece = NO_PIECE;
+                }
+            }
             slot
         };
         self.remember(slot);
@@ -1311,11 +1324,17 @@ impl ExtendedHarvester {
     /// `external`: for a state with the external input, whose forms need
     /// every pair.
     fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, external: bool) -> usize {
+        let (length, slot) = self.cache.regime().last_piece;
+        if length == tau.to_bits() && !(external && self.cache.piece(slot).leading_only) {
+            return slot;
+        }
         let key = [regime.packed(), tau.to_bits(), self.r_load.to_bits()];
-        match self.cache.find(&key) {
+        let slot = match self.cache.find(&key) {
             Some(slot) if !(external && self.cache.piece(slot).leading_only) => slot,
             found => self.new_or_completed_piece(c, regime, tau, key, external, found),
-        }
+        };
+        self.cache.regimes[self.cache.current].last_piece = (tau.to_bits(), slot);
+        slot
     }
 
     /// [`Self::piece`] where it is new or lacks the external input's pairs.
@@ -1413,6 +1432,7 @@ impl ExtendedHarvester {
             rates,
             scan: scan_length(&matrix),
             primitive: Primitive::new(&matrix, &self.wanted_forms(c, regime), &scales),
+            last_piece: NO_PIECE,
         });
     }
 
@@ -3694,6 +3714,43 @@ mod tests {
             h.regime_data(&c, blocking);
             assert_eq!(h.cache.regime().primitive.is_some(), kept, "c_v = {c_v}");
         }
+    }
+
+    #[test]
+    fn a_regimes_last_piece_is_found_again_only_while_its_slot_holds_it() {
+        // Steps of 1 ms, each regime's 1-ms piece found from its hint, between
+        // steps of other lengths, over which the cache (64 slots) turns over
+        // and gives the slots of hinted pieces to others. A run whose
+        // cache is emptied before every step builds every piece afresh from
+        // its key: any piece found in a slot that no longer holds it would
+        // show in the bits.
+        let mut kept = ExtendedHarvester::new(Params::PAPER, ALL, Inputs::PAPER.r_load, 0.0);
+        let mut afresh = ExtendedHarvester::new(Params::PAPER, ALL, Inputs::PAPER.r_load, 0.0);
+        // Blocks of 20 steps of 1 ms and 70 of lengths not taken before.
+        let lengths = (0..2700).map(|k| {
+            if k % 90 < 20 {
+                1e-3
+            } else {
+                1e-4 * (1.0 + f64::from(k) / 2700.0)
+            }
+        });
+        let mut hinted = 0;
+        for h in lengths {
+            let hint = kept.cache.regimes.get(kept.cache.current).map(|d| d.last_piece);
+            hinted += usize::from(hint.is_some_and(|(length, _)| length == h.to_bits()));
+            kept.step(h);
+            afresh.cache = PieceCache::default();
+            afresh.step(h);
+            let bits = |x: &ExtendedHarvester| {
+                let e = &x.energies;
+                [x.z, x.v, x.current, e.e_in, e.e_friction, e.e_stop, e.e_bat].map(f64::to_bits)
+            };
+            assert_eq!(bits(&kept), bits(&afresh), "after a step of {h} s at {} s", kept.time);
+            assert_eq!(kept.regime, afresh.regime);
+        }
+        assert!(kept.switches > 50, "{} switches", kept.switches);
+        assert!(kept.cache.keys.len() == CACHE_CAPACITY, "the cache did not turn over");
+        assert!(hinted > 100, "{hinted} steps started on a hinted piece");
     }
 
     /// A piece's integrals.
