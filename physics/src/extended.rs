@@ -800,7 +800,7 @@ impl ExtendedHarvester {
     }
 
     /// Current row in a conducting regime (the plain resistor included).
-    fn current(&self, c: &Coefficients, conduct: i8) -> Row {
+    fn current(c: &Coefficients, conduct: i8) -> Row {
         let mut r = Row::zeros();
         if c.l_coil > 0.0 {
             r[I] = 1.0;
@@ -837,8 +837,13 @@ impl ExtendedHarvester {
     /// screw's `T_g + (J_g + J_b) w_s'` in `regime`, as rows, each scaled to a
     /// force at the rod (times `k_g / d` and `1 / d`, positive factors).
     fn torques(&self, c: &Coefficients, regime: Regime) -> (Row, Row) {
-        let a = self.acceleration(c, regime);
-        let motor = self.current(c, regime.conduct) * c.force_per_current + a * c.motor_inertance;
+        Self::torques_with(c, regime, &self.acceleration(c, regime))
+    }
+
+    /// [`Self::torques`] given the regime's acceleration row `a`.
+    fn torques_with(c: &Coefficients, regime: Regime, a: &Row) -> (Row, Row) {
+        let a = *a;
+        let motor = Self::current(c, regime.conduct) * c.force_per_current + a * c.motor_inertance;
         let e_g = match regime.gear {
             1 => c.gear_factors[0],
             -1 => c.gear_factors[1],
@@ -864,12 +869,17 @@ impl ExtendedHarvester {
         }
         let slide = f64::from(regime.slide);
         let mut best = (f64::NEG_INFINITY, regime);
+        // Once per switch: the acceleration row shared by the torques and
+        // the rate, products on plain arrays (nalgebra's go through its
+        // general matrix product), the rate without the matrix.
         for (gear, screw) in [(1, 1), (-1, -1), (-1, 1), (1, -1)] {
             let r = Regime { gear, screw, ..regime };
-            let (motor, screw_torque) = self.torques(c, r);
-            let rate = self.matrix(c, r) * xi;
-            let ahead =
-                |row: Row, direction: i8| slide * f64::from(direction) * ((row * xi)[0] + AHEAD * (row * rate)[0]);
+            let a = self.acceleration(c, r);
+            let (motor, screw_torque) = Self::torques_with(c, r, &a);
+            let rate = Self::rate_with(c, r, &a, xi);
+            let ahead = |row: Row, direction: i8| {
+                slide * f64::from(direction) * (row_dot(&row, xi) + AHEAD * row_dot(&row, &rate))
+            };
             let margin = ahead(motor, gear).min(ahead(screw_torque, screw));
             if margin > best.0 {
                 best = (margin, r);
@@ -905,7 +915,7 @@ impl ExtendedHarvester {
         f[Z] -= c.k;
         f[V] -= self.ext.c_v;
         f[ONE] -= f64::from(regime.slide) * self.ext.f_c;
-        f -= self.current(c, regime.conduct) * force_per_current;
+        f -= Self::current(c, regime.conduct) * force_per_current;
         if regime.stop != 0 && !regime.clipped {
             f -= self.stop_force(regime.stop);
         }
@@ -913,10 +923,15 @@ impl ExtendedHarvester {
     }
 
     fn matrix(&self, c: &Coefficients, regime: Regime) -> Mat {
+        Self::matrix_with(c, regime, &self.acceleration(c, regime))
+    }
+
+    /// [`Self::matrix`] given the regime's acceleration row `a`.
+    fn matrix_with(c: &Coefficients, regime: Regime, a: &Row) -> Mat {
         let mut m = Mat::zeros();
         if regime.slide != 0 {
             m[(Z, V)] = 1.0;
-            m.set_row(V, &self.acceleration(c, regime));
+            m.set_row(V, a);
         }
         if c.l_coil > 0.0 && regime.conduct != 0 {
             // L I' = V - D chi - R I.
@@ -930,6 +945,28 @@ impl ExtendedHarvester {
         m[(A, A1)] = 1.0;
         m[(A1, A2)] = 1.0;
         m
+    }
+
+    /// `M xi` for [`Self::matrix_with`]'s `M`, without the matrix: row by
+    /// row, the same sums.
+    fn rate_with(c: &Coefficients, regime: Regime, a: &Row, xi: &Vec10) -> Vec10 {
+        let x = &xi.data.0[0];
+        let mut rate = [0.0; N];
+        if regime.slide != 0 {
+            rate[Z] = x[V];
+            rate[V] = row_dot(a, xi);
+        }
+        if c.l_coil > 0.0 && regime.conduct != 0 {
+            rate[I] = c.emf / c.l_coil * x[V]
+                + -f64::from(regime.conduct) * c.threshold / c.l_coil * x[ONE]
+                + -c.r_circuit / c.l_coil * x[I];
+        }
+        rate[YV] = x[A];
+        rate[S] = c.w * x[C];
+        rate[C] = -c.w * x[S];
+        rate[A] = x[A1];
+        rate[A1] = x[A2];
+        vector(rate)
     }
 
     /// Every exit of `regime` with its row `g` (leave when `g . xi > 0`).
@@ -1000,7 +1037,7 @@ impl ExtendedHarvester {
             } else {
                 out.push((
                     Exit::Close,
-                    -self.current(c, regime.conduct) * f64::from(regime.conduct),
+                    -Self::current(c, regime.conduct) * f64::from(regime.conduct),
                 ));
             }
         }
@@ -1102,7 +1139,7 @@ impl ExtendedHarvester {
         let dot = |row: Row| (row * xi)[0];
         let acceleration = dot(self.acceleration(&c, r));
         let current = if r.conduct != 0 || c.l_coil > 0.0 {
-            dot(self.current(&c, r.conduct))
+            dot(Self::current(&c, r.conduct))
         } else {
             0.0
         };
@@ -1167,7 +1204,7 @@ impl ExtendedHarvester {
         let inductive = c.l_coil > 0.0;
         let conducting = r.conduct != 0 && (r.slide != 0 || inductive);
         let current = if conducting {
-            dot(self.current(&c, r.conduct))
+            dot(Self::current(&c, r.conduct))
         } else {
             0.0
         };
@@ -3714,6 +3751,61 @@ mod tests {
             h.regime_data(&c, blocking);
             assert_eq!(h.cache.regime().primitive.is_some(), kept, "c_v = {c_v}");
         }
+    }
+
+    #[test]
+    fn the_rate_without_the_matrix_is_its_product() {
+        // Every regime of every extension at once, with and without the
+        // coil, at a state with every entry nonzero.
+        let xi = vector([1e-3, -0.2, 0.3, -0.95, 1.0, 0.4, 0.05, 2.0, -30.0, 500.0]);
+        for ext in [
+            ALL,
+            Extensions { l_coil: 0.0, ..ALL },
+            Extensions {
+                efficiency_model: 1,
+                ..ALL
+            },
+        ] {
+            let h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+            let c = h.coefficients();
+            for (slide, stop, clipped, conduct, gear) in regimes_but_the_screw() {
+                let r = Regime {
+                    slide,
+                    stop,
+                    clipped,
+                    conduct,
+                    gear,
+                    screw: -gear,
+                };
+                let a = h.acceleration(&c, r);
+                let product = h.matrix(&c, r) * xi;
+                let rate = ExtendedHarvester::rate_with(&c, r, &a, &xi);
+                for k in 0..N {
+                    // The same terms, summed in another order: rounding.
+                    let scale = 1e-15 * (1.0 + product[k].abs());
+                    assert!(
+                        (rate[k] - product[k]).abs() <= scale,
+                        "{r:?} entry {k}: {} {}",
+                        rate[k],
+                        product[k]
+                    );
+                }
+            }
+        }
+    }
+
+    /// Every combination of a regime's fields but the screw's direction.
+    fn regimes_but_the_screw() -> impl Iterator<Item = (i8, i8, bool, i8, i8)> {
+        let signs = [-1i8, 0, 1];
+        signs.into_iter().flat_map(move |slide| {
+            signs.into_iter().flat_map(move |stop| {
+                [false, true].into_iter().flat_map(move |clipped| {
+                    signs.into_iter().flat_map(move |conduct| {
+                        signs.into_iter().map(move |gear| (slide, stop, clipped, conduct, gear))
+                    })
+                })
+            })
+        })
     }
 
     #[test]
