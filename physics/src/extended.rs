@@ -2306,8 +2306,15 @@ impl Expansion {
     /// at 1. Newton's method on the polynomial, each iterate judged on the
     /// state itself, so that `g` is > 0 at the time returned.
     fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10) {
+        let dot = |g: &Row, x: &Vec10| {
+            if self.leading {
+                row_dot_first::<LEAD>(g, x)
+            } else {
+                row_dot(g, x)
+            }
+        };
         let c = self.along(g);
-        let (g0, g1) = (c[0], row_dot(g, at_one));
+        let (g0, g1) = (c[0], dot(g, at_one));
         // The derivative's coefficients, once.
         let mut derivative = [0.0; MAX_TERMS];
         for k in 1..self.len {
@@ -2332,12 +2339,12 @@ impl Expansion {
         let hi = bracket(g0, g1, width, None, scalar, rate);
         if hi < 1.0 {
             let x = self.at(hi);
-            if row_dot(g, &x) > 0.0 {
+            if dot(g, &x) > 0.0 {
                 return (hi, x);
             }
         }
         // From the scalar's crossing, a width or two from the state's.
-        let hi = bracket(g0, g1, width, Some(hi), |t| row_dot(g, &self.at(t)), rate);
+        let hi = bracket(g0, g1, width, Some(hi), |t| dot(g, &self.at(t)), rate);
         let x = if hi < 1.0 { self.at(hi) } else { *at_one };
         (hi, x)
     }
@@ -2439,8 +2446,8 @@ impl Outcome {
 /// expansions on equal sub-intervals, each exit watched at their ends; the
 /// earliest crossing in the first sub-interval with one is the switch. Given
 /// `end` (a cached piece's end state, outside the regime), the last
-/// sub-interval takes the exits that hold there as crossed. `None` when the
-/// regime is too stiff for a few sub-intervals.
+/// sub-interval ends there, and the exits that hold there crossed. `None`
+/// when the regime is too stiff for a few sub-intervals.
 fn march(
     d: &RegimeData,
     c: &Coefficients,
@@ -2469,23 +2476,30 @@ fn march(
             *c += dc;
         }
     };
+    // Without the external input its entries stay zero: the dot products
+    // over the leading entries, the same bits.
+    let leading = without_external(&xi.data.0[0]);
+    let dot = |g: &Row, x: &Vec10| {
+        if leading {
+            row_dot_first::<LEAD>(g, x)
+        } else {
+            row_dot(g, x)
+        }
+    };
     for j in 0..count {
         e.expand(&d.matrix, d.norm, &d.weights, &x, h);
-        let x_end = e.at(1.0);
-        let known = end.filter(|_| j + 1 == count);
-        let crossed = |g: &Row| row_dot(g, &x_end) > 0.0 || known.is_some_and(|end| row_dot(g, end) > 0.0);
+        // The last sub-interval ends at the cached piece's end where given:
+        // exact, where the expansion's would only round differently.
+        let x_end = match end.filter(|_| j + 1 == count) {
+            Some(end) => *end,
+            None => e.at(1.0),
+        };
         let switch = d
             .exits
             .iter()
-            .filter(|(_, g)| crossed(g))
+            .filter(|(_, g)| dot(g, &x_end) > 0.0)
             .map(|&(exit, g)| {
-                // The bracket's end where g holds: the expansion's, else the
-                // cached piece's.
-                let at_one = match known {
-                    Some(end) if row_dot(&g, &x_end) <= 0.0 => end,
-                    _ => &x_end,
-                };
-                let (theta, at) = e.locate(&g, WIDTH / h, at_one);
+                let (theta, at) = e.locate(&g, WIDTH / h, &x_end);
                 (exit, theta, at)
             })
             .min_by(|a, b| a.1.total_cmp(&b.1));
