@@ -475,6 +475,8 @@ struct RegimeData {
     /// `1 / D`, `D` its [`balance`]: the weights of the state's entries in
     /// the balanced norm.
     weights: [f64; N],
+    /// Where the matrix's nonzero entries may be, for the expansions.
+    layout: Layout,
     exits: Exits,
     /// Each exit's rate `g M`, whose sign shows where `g` turns back.
     rates: [Row; MAX_EXITS],
@@ -1465,6 +1467,7 @@ impl ExtendedHarvester {
             matrix,
             norm: balanced_norm(&matrix, &scales),
             weights: scales.map(|d| 1.0 / d),
+            layout: Layout::of(&matrix),
             exits,
             rates,
             scan: scan_length(&matrix),
@@ -2033,12 +2036,75 @@ fn without_external(x: &[f64; N]) -> bool {
 /// `M x scale`, the next term of a Taylor series from the last
 /// (`scale = h / k`), for a state whose entries from `K` on are zero.
 #[inline(always)]
-fn next_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) -> [f64; N] {
-    let mut y = leading_product::<K, K>(columns, x);
-    for yi in &mut y[..K] {
-        *yi *= scale;
+fn next_term<const K: usize>(columns: &[[f64; N]; N], layout: Layout, x: &[f64; N], scale: f64) -> [f64; N] {
+    let Layout::Regime { current } = layout else {
+        let mut y = leading_product::<K, K>(columns, x);
+        for yi in &mut y[..K] {
+            *yi *= scale;
+        }
+        return y;
+    };
+    // The dense product's sums row by row, in its order, without the
+    // zeros: the same values.
+    let (mut v, mut i) = (0.0, 0.0);
+    for (column, &xj) in columns[..K].iter().zip(&x[..K]) {
+        v += column[V] * xj;
+        i += column[I] * xj;
+    }
+    let mut y = [0.0; N];
+    y[Z] = columns[V][Z] * x[V] * scale;
+    y[V] = v * scale;
+    y[S] = columns[C][S] * x[C] * scale;
+    y[C] = columns[S][C] * x[S] * scale;
+    if current {
+        y[I] = i * scale;
+    }
+    if K > LEAD {
+        y[YV] = columns[A][YV] * x[A] * scale;
+        y[A] = columns[A1][A] * x[A1] * scale;
+        y[A1] = columns[A2][A1] * x[A2] * scale;
     }
     y
+}
+
+/// Where a matrix's nonzero entries may be.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Layout {
+    /// Anywhere.
+    Dense,
+    /// As in every regime's matrix ([`ExtendedHarvester::matrix_with`]):
+    /// the acceleration's row, the current's (if `current`), and one entry
+    /// in the rows of `z`, the excitation's sine and cosine and the external
+    /// input's, whose derivatives are other entries. A Taylor term then
+    /// takes a sixth of the dense product's multiplications.
+    Regime { current: bool },
+}
+
+impl Layout {
+    fn of(m: &Mat) -> Self {
+        // The one entry a row may hold, if any; `None`: the whole row.
+        let single = |i: usize| match i {
+            Z => Some(Some(V)),
+            S => Some(Some(C)),
+            C => Some(Some(S)),
+            YV => Some(Some(A)),
+            A => Some(Some(A1)),
+            A1 => Some(Some(A2)),
+            ONE | A2 => Some(None),
+            _ => None,
+        };
+        let fits = (0..N).all(|i| match single(i) {
+            Some(only) => (0..N).all(|j| m[(i, j)] == 0.0 || only == Some(j)),
+            None => i == V || i == I,
+        });
+        if fits {
+            Layout::Regime {
+                current: (0..N).any(|j| m[(I, j)] != 0.0),
+            }
+        } else {
+            Layout::Dense
+        }
+    }
 }
 
 /// The infinity norm of `D^-1 M D`, `d` the diagonal of `D`, the [`balance`]
@@ -2114,26 +2180,36 @@ impl Expansion {
     }
 
     /// The expansion from `xi` over `h` in place of the last.
-    fn expand(&mut self, m: &Mat, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
+    fn expand(&mut self, m: &Mat, layout: Layout, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
         // Where `|B| h` is small the bound before is about as tight: the
         // loop without the check after then.
         if norm * h > 0.25 {
-            self.expand_checked::<true>(m, norm, weights, xi, h);
+            self.expand_checked::<true>(m, layout, norm, weights, xi, h);
         } else {
-            self.expand_checked::<false>(m, norm, weights, xi, h);
+            self.expand_checked::<false>(m, layout, norm, weights, xi, h);
         }
     }
 
     /// [`Expansion::expand`], the remainder checked after each term too if
     /// `AFTER`.
-    fn expand_checked<const AFTER: bool>(&mut self, m: &Mat, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
+    fn expand_checked<const AFTER: bool>(
+        &mut self,
+        m: &Mat,
+        layout: Layout,
+        norm: f64,
+        weights: &[f64; N],
+        xi: &Vec10,
+        h: f64,
+    ) {
         let columns = &m.data.0;
         let leading = without_external(&xi.data.0[0]);
         self.leading = leading;
         let entries = if leading { LEAD } else { N };
         let size = |x: &[f64; N]| (0..entries).map(|i| x[i].abs() * weights[i]).fold(0.0, f64::max);
         let x = norm * h;
-        let bound = x.exp();
+        // `e^x` bounds the remainder's factor; within a march's reach
+        // (`x <= TAYLOR_REACH`) so does `1 + x + x^2`, without a call.
+        let bound = if x <= TAYLOR_REACH { 1.0 + x + x * x } else { x.exp() };
         self.p[0] = xi.data.0[0];
         self.len = 1;
         let tolerance = if AFTER {
@@ -2146,9 +2222,9 @@ impl Expansion {
         while self.len < MAX_TERMS && remainder * bound > TAYLOR_TOLERANCE {
             let (last, scale) = (&self.p[self.len - 1], h * RECIPROCALS[self.len - 1]);
             self.p[self.len] = if leading {
-                next_term::<LEAD>(columns, last, scale)
+                next_term::<LEAD>(columns, layout, last, scale)
             } else {
-                next_term::<N>(columns, last, scale)
+                next_term::<N>(columns, layout, last, scale)
             };
             self.len += 1;
             remainder *= x * RECIPROCALS[self.len - 1];
@@ -2487,7 +2563,7 @@ fn march(
         }
     };
     for j in 0..count {
-        e.expand(&d.matrix, d.norm, &d.weights, &x, h);
+        e.expand(&d.matrix, d.layout, d.norm, &d.weights, &x, h);
         // The last sub-interval ends at the cached piece's end where given:
         // exact, where the expansion's would only round differently.
         let x_end = match end.filter(|_| j + 1 == count) {
@@ -3806,6 +3882,54 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_taylor_term_over_the_regimes_layout_is_the_dense_products() {
+        let x = [1e-3, -0.2, 0.3, -0.95, 1.0, 0.4, 0.05, 2.0, -30.0, 500.0];
+        let mut leading = x;
+        leading[LEAD..].fill(0.0);
+        for ext in [
+            ALL,
+            Extensions { l_coil: 0.0, ..ALL },
+            Extensions {
+                efficiency_model: 1,
+                ..ALL
+            },
+        ] {
+            let h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+            let c = h.coefficients();
+            for (slide, stop, clipped, conduct, gear) in regimes_but_the_screw() {
+                let r = Regime {
+                    slide,
+                    stop,
+                    clipped,
+                    conduct,
+                    gear,
+                    screw: -gear,
+                };
+                let m = h.matrix(&c, r);
+                let layout = Layout::of(&m);
+                let current = c.l_coil > 0.0 && conduct != 0;
+                assert_eq!(layout, Layout::Regime { current }, "{r:?}");
+                let columns = &m.data.0;
+                assert_eq!(
+                    next_term::<N>(columns, layout, &x, 0.3),
+                    next_term::<N>(columns, Layout::Dense, &x, 0.3),
+                    "{r:?}"
+                );
+                assert_eq!(
+                    next_term::<LEAD>(columns, layout, &leading, 0.3),
+                    next_term::<LEAD>(columns, Layout::Dense, &leading, 0.3),
+                    "{r:?}"
+                );
+            }
+        }
+        // An entry off the layout: dense.
+        let mut m = Mat::zeros();
+        m[(S, C)] = 1.0;
+        m[(Z, S)] = 1.0;
+        assert_eq!(Layout::of(&m), Layout::Dense);
     }
 
     /// Every combination of a regime's fields but the screw's direction.
