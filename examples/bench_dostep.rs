@@ -521,7 +521,7 @@ fn guid_and_p_avg() -> (CString, u32) {
 /// The extension cases timed as whole 20-s runs: those of
 /// physics/examples/bench_extended.rs (`load_type` and `efficiency_model`
 /// set as Integers, as the table declares them).
-const EXTENSION_CASES: [(&str, &[(&str, f64)]); 8] = [
+const EXTENSION_CASES: [(&str, &[(&str, f64)]); 10] = [
     ("viscous c_v = 50", &[("c_v", 50.0)]),
     ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
     (
@@ -565,6 +565,8 @@ const EXTENSION_CASES: [(&str, &[(&str, f64)]); 8] = [
             ("L_coil", 0.01),
         ],
     ),
+    ("power flow", &[("efficiency_model", 1.0)]),
+    ("power flow, battery", &[("efficiency_model", 1.0), ("load_type", 2.0)]),
 ];
 
 fn main() {

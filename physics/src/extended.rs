@@ -477,6 +477,8 @@ struct RegimeData {
     weights: [f64; N],
     /// Where the matrix's nonzero entries may be, for the expansions.
     layout: Layout,
+    /// How its energies grow piece by piece.
+    accrual: Accrual,
     exits: Exits,
     /// Each exit's rate `g M`, whose sign shows where `g` turns back.
     rates: [Row; MAX_EXITS],
@@ -493,6 +495,39 @@ struct RegimeData {
 
 /// [`RegimeData::last_piece`] of none: the bits of a NaN, never a length.
 const NO_PIECE: (u64, usize) = (u64::MAX, 0);
+
+/// How a regime's energies grow with a piece's integrals (`v^2`, `I^2`,
+/// the base's power, `v I`) and its increments (`dz`, `dz'^2 / 2`, `dI`,
+/// `tau`): the factors of [`ExtendedHarvester::accumulate`], zero where a
+/// term does not apply, once per regime rather than branches per piece.
+#[derive(Clone, Copy, Debug, Default)]
+struct Accrual {
+    /// Sliding (friction), with efficiency model 1's transmission loss,
+    /// conducting (the circuit's energies).
+    sliding: bool,
+    transmission: bool,
+    conducting: bool,
+    /// Friction: `F_c |dz|`, `c_v v^2` while sliding; efficiency model 1's
+    /// transmission loss, `(b_r - b) integral z' z''` and `(k_r - k) integral z' I`.
+    friction: [f64; 4],
+    /// `integral z' I` from the state's (a coil) or from `v^2` and `dz`
+    /// (`I = (K v - D chi) / R`).
+    vi: [f64; 3],
+    /// The stop's damping, `c_stop v^2`, unclipped.
+    stop_v2: f64,
+    /// A clipped stop's edge `side s`, whose spring energy is lost.
+    clipped_at: Option<f64>,
+    /// `integral I^2`: the state's (a coil), else from `v^2`, `dz`, `tau`.
+    i2: [f64; 4],
+    /// `integral |I|` from `dz`, `tau`, `dI` (`L dI = K dz - D chi tau - R integral I`).
+    i_abs: [f64; 3],
+    /// `R_int I^2`, the load's `R_load I^2`, the diodes' `2 V_d |I|`, the
+    /// battery's `V_bat |I| + R_bat I^2`.
+    internal: f64,
+    load: f64,
+    diode: f64,
+    bat: [f64; 2],
+}
 
 impl Clone for PieceCache {
     fn clone(&self) -> Self {
@@ -1468,6 +1503,7 @@ impl ExtendedHarvester {
             norm: balanced_norm(&matrix, &scales),
             weights: scales.map(|d| 1.0 / d),
             layout: Layout::of(&matrix),
+            accrual: self.accrual(c, regime),
             exits,
             rates,
             scan: scan_length(&matrix),
@@ -1653,7 +1689,7 @@ impl ExtendedHarvester {
                         continue;
                     }
                     // The common case, without building an outcome.
-                    self.accumulate(&c, &xi, &end, length, integrals);
+                    self.accumulate(&xi, &end, length, integrals);
                     xi = end;
                     remaining -= length;
                     if last {
@@ -1679,7 +1715,7 @@ impl ExtendedHarvester {
             };
             match outcome {
                 Outcome::Through { end, integrals } => {
-                    self.accumulate(&c, &xi, &end, length, integrals);
+                    self.accumulate(&xi, &end, length, integrals);
                     xi = end;
                     remaining -= length;
                     if last {
@@ -1692,7 +1728,7 @@ impl ExtendedHarvester {
                     at,
                     integrals,
                 } => {
-                    self.accumulate(&c, &xi, &at, tau, integrals);
+                    self.accumulate(&xi, &at, tau, integrals);
                     xi = at;
                     remaining -= tau;
                     self.regime = self.switch(&c, exit, &xi);
@@ -1725,73 +1761,102 @@ impl ExtendedHarvester {
         self.a_base = [xi[A], 0.0, 0.0];
     }
 
-    /// Adds the energies of a piece of length `tau` in the current regime,
-    /// given its integrals of `v^2` and of the base's power.
-    fn accumulate(&mut self, c: &Coefficients, start: &Vec10, end: &Vec10, tau: f64, integrals: [f64; 4]) {
-        let [v2, i2_state, e_in, vi_state] = integrals;
-        let r = self.regime;
-        let (dz, z0, z1) = (end[Z] - start[Z], start[Z], end[Z]);
-        let e = &mut self.energies;
-        e.e_in += e_in;
+    /// `regime`'s [`Accrual`]: the energies of docs/model-notes.md, Sect. 9
+    /// ("Energies").
+    fn accrual(&self, c: &Coefficients, r: Regime) -> Accrual {
+        let mut a = Accrual::default();
+        let inductive = c.l_coil > 0.0;
         if r.slide != 0 {
-            e.e_friction += self.ext.f_c * dz.abs() + self.ext.c_v * v2;
+            a.sliding = true;
+            a.friction[0] = self.ext.f_c;
+            a.friction[1] = self.ext.c_v;
         }
         if r.stop != 0 {
             if r.clipped {
-                // The clipped stop loses the spring energy it does not return.
-                let side = f64::from(r.stop);
-                let s = self.ext.stroke_max;
-                let over = |z: f64| z - side * s;
-                e.e_stop -= 0.5 * self.ext.k_stop * (over(z1) * over(z1) - over(z0) * over(z0));
+                a.clipped_at = Some(f64::from(r.stop) * self.ext.stroke_max);
             } else {
-                e.e_stop += self.ext.c_stop * v2;
+                a.stop_v2 = self.ext.c_stop;
             }
         }
-        let inductive = c.l_coil > 0.0;
+        let (k, d, chi, g) = (c.emf, c.threshold, f64::from(r.conduct), c.conductance);
         if c.power_flow && r.slide != 0 {
             // The transmission's loss: F_t z' less the generator's k_t k_g I z' / d
-            // and the rotating parts' power (J_m k_g^2 + J_g + J_b) z' z'' / d^2,
-            // `(b_r - b) integral z' z'' + (k_r - k) integral z' I`.
+            // and the rotating parts' power (J_m k_g^2 + J_g + J_b) z' z'' / d^2.
             let (m_r, k_r) = Self::transmission(c, r);
-            let lossless = c.motor_inertance + c.screw_inertance;
-            let vi = if inductive {
-                vi_state
+            a.transmission = true;
+            a.friction[2] = m_r - c.m - (c.motor_inertance + c.screw_inertance);
+            a.friction[3] = k_r - c.force_per_current;
+            if inductive {
+                a.vi[0] = 1.0;
             } else if r.conduct != 0 {
                 // I = (K v - D chi) / R.
-                (c.emf * v2 - c.threshold * f64::from(r.conduct) * dz) * c.conductance
-            } else {
-                0.0
-            };
-            let (v0, v1) = (start[V], end[V]);
-            self.energies.e_friction +=
-                (m_r - c.m - lossless) * 0.5 * (v1 * v1 - v0 * v0) + (k_r - c.force_per_current) * vi;
+                a.vi[1] = k * g;
+                a.vi[2] = -d * chi * g;
+            }
         }
-        let e = &mut self.energies;
         if r.conduct != 0 && (r.slide != 0 || inductive) {
-            let (k, d, chi) = (c.emf, c.threshold, f64::from(r.conduct));
-            let (i2, i_abs) = if inductive {
+            a.conducting = true;
+            if inductive {
                 // L dI = K dz - D chi tau - R integral I.
-                let di = end[I] - start[I];
-                (i2_state, chi * (k * dz - d * chi * tau - c.l_coil * di) * c.conductance)
+                a.i2[0] = 1.0;
+                a.i_abs = [chi * k * g, -d * g, -chi * c.l_coil * g];
             } else {
                 // I = (K v - D chi) / R: integral I^2 and |I| from v^2, dz and tau.
-                (
-                    (k * k * v2 - 2.0 * k * d * chi * dz + d * d * tau) * (c.conductance * c.conductance),
-                    (chi * k * dz - d * tau) * c.conductance,
-                )
-            };
-            e.e_int += self.params.r_int * i2;
+                a.i2[1] = k * k * g * g;
+                a.i2[2] = -2.0 * k * d * chi * g * g;
+                a.i2[3] = d * d * g * g;
+                a.i_abs = [chi * k * g, -d * g, 0.0];
+            }
+            a.internal = self.params.r_int;
             match self.ext.load_type {
-                0 => e.e_load += self.r_load * i2,
+                0 => a.load = self.r_load,
                 1 => {
-                    e.e_load += self.r_load * i2;
-                    e.e_diode += 2.0 * self.ext.v_d * i_abs;
+                    a.load = self.r_load;
+                    a.diode = 2.0 * self.ext.v_d;
                 }
                 _ => {
-                    e.e_diode += 2.0 * self.ext.v_d * i_abs;
-                    e.e_bat += self.ext.v_bat * i_abs + self.ext.r_bat * i2;
+                    a.diode = 2.0 * self.ext.v_d;
+                    a.bat = [self.ext.v_bat, self.ext.r_bat];
                 }
             }
+        }
+        a
+    }
+
+    /// Adds the energies of a piece of length `tau` in the current regime
+    /// (the cache's, whose [`Accrual`] it takes), given its integrals of
+    /// `v^2`, `I^2`, the base's power and `v I`.
+    fn accumulate(&mut self, start: &Vec10, end: &Vec10, tau: f64, integrals: [f64; 4]) {
+        let [v2, i2_state, e_in, vi_state] = integrals;
+        let a = &self.cache.regime().accrual;
+        let (dz, z0, z1) = (end[Z] - start[Z], start[Z], end[Z]);
+        let (v0, v1) = (start[V], end[V]);
+        let di = end[I] - start[I];
+        let e = &mut self.energies;
+        e.e_in += e_in;
+        // Branches on the regime's kind, which recurs piece after piece.
+        if a.sliding {
+            e.e_friction += a.friction[0] * dz.abs() + a.friction[1] * v2;
+            if a.transmission {
+                let vi = a.vi[0] * vi_state + a.vi[1] * v2 + a.vi[2] * dz;
+                e.e_friction += a.friction[2] * 0.5 * (v1 * v1 - v0 * v0) + a.friction[3] * vi;
+            }
+        }
+        if a.stop_v2 != 0.0 {
+            e.e_stop += a.stop_v2 * v2;
+        }
+        if let Some(edge) = a.clipped_at {
+            // The clipped stop loses the spring energy it does not return.
+            let (over0, over1) = (z0 - edge, z1 - edge);
+            e.e_stop -= 0.5 * self.ext.k_stop * (over1 * over1 - over0 * over0);
+        }
+        if a.conducting {
+            let i2 = a.i2[0] * i2_state + a.i2[1] * v2 + a.i2[2] * dz + a.i2[3] * tau;
+            let i_abs = a.i_abs[0] * dz + a.i_abs[1] * tau + a.i_abs[2] * di;
+            e.e_int += a.internal * i2;
+            e.e_load += a.load * i2;
+            e.e_diode += a.diode * i_abs;
+            e.e_bat += a.bat[0] * i_abs + a.bat[1] * i2;
         }
     }
 
