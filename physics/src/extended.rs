@@ -496,6 +496,28 @@ struct RegimeData {
 /// [`RegimeData::last_piece`] of none: the bits of a NaN, never a length.
 const NO_PIECE: (u64, usize) = (u64::MAX, 0);
 
+/// The rod's forces as rows, but the transmission's ([`ExtendedHarvester::forces`]).
+struct Forces {
+    /// The base's inertia, the spring, viscous and Coulomb friction.
+    before: Row,
+    /// The current, which the transmission's force per current scales.
+    current: Row,
+    /// An unclipped stop's.
+    stop: Option<Row>,
+}
+
+impl Forces {
+    /// `z''` as a row for the transmission's mass `m_eq` and force per
+    /// current: Eq. 6 with friction, stops and the bridge.
+    fn acceleration(&self, m_eq: f64, force_per_current: f64) -> Row {
+        let mut f = self.before - self.current * force_per_current;
+        if let Some(stop) = &self.stop {
+            f -= stop;
+        }
+        f / m_eq
+    }
+}
+
 /// How a regime's energies grow with a piece's integrals (`v^2`, `I^2`,
 /// the base's power, `v I`) and its increments (`dz`, `dz'^2 / 2`, `dI`,
 /// `tau`): the factors of [`ExtendedHarvester::accumulate`], zero where a
@@ -906,17 +928,39 @@ impl ExtendedHarvester {
         }
         let slide = f64::from(regime.slide);
         let mut best = (f64::NEG_INFINITY, regime);
-        // Once per switch: the acceleration row shared by the torques and
-        // the rate, products on plain arrays (nalgebra's go through its
-        // general matrix product), the rate without the matrix.
+        // The candidates differ in the transmission's mass and force per
+        // current only: the torques' values and rates from a few dot
+        // products of the forces, shared. The rate `M xi` is the same but
+        // for its acceleration's entry, `z'' = a . xi`.
+        let f = self.forces(c, regime);
+        let common = Self::rate_with(c, regime, &Row::zeros(), xi);
+        let stop = f.stop.unwrap_or_else(Row::zeros);
+        let at = |x: &Vec10| [row_dot(&f.before, x), row_dot(&f.current, x), row_dot(&stop, x)];
+        let ([bx, cx, sx], [br, cr, sr]) = (at(xi), at(&common));
+        let [bv, cv, sv] = [f.before[V], f.current[V], stop[V]];
         for (gear, screw) in [(1, 1), (-1, -1), (-1, 1), (1, -1)] {
             let r = Regime { gear, screw, ..regime };
-            let a = self.acceleration(c, r);
-            let (motor, screw_torque) = Self::torques_with(c, r, &a);
-            let rate = Self::rate_with(c, r, &a, xi);
-            let ahead = |row: Row, direction: i8| {
-                slide * f64::from(direction) * (row_dot(&row, xi) + AHEAD * row_dot(&row, &rate))
+            let (m_r, k_r) = Self::transmission(c, r);
+            let e_g = if gear == 1 {
+                c.gear_factors[0]
+            } else {
+                c.gear_factors[1]
             };
+            // The acceleration row `a`: along the state, along the common
+            // rate, and its own entry of `z'`; then along the whole rate.
+            let a_x = (bx - k_r * cx - sx) / m_r;
+            let a_rate = (br - k_r * cr - sr) / m_r + (bv - k_r * cv - sv) / m_r * a_x;
+            let current_rate = cr + cv * a_x;
+            // Self::torques_with's rows, along the state and the rate.
+            let motor = [
+                cx * c.force_per_current + a_x * c.motor_inertance,
+                current_rate * c.force_per_current + a_rate * c.motor_inertance,
+            ];
+            let screw_torque = [
+                motor[0] * e_g + a_x * c.screw_inertance,
+                motor[1] * e_g + a_rate * c.screw_inertance,
+            ];
+            let ahead = |[value, rate]: [f64; 2], direction: i8| slide * f64::from(direction) * (value + AHEAD * rate);
             let margin = ahead(motor, gear).min(ahead(screw_torque, screw));
             if margin > best.0 {
                 best = (margin, r);
@@ -948,15 +992,22 @@ impl ExtendedHarvester {
             return Row::zeros();
         }
         let (m_eq, force_per_current) = Self::transmission(c, regime);
-        let mut f = -Self::base_acceleration(c) * c.m;
-        f[Z] -= c.k;
-        f[V] -= self.ext.c_v;
-        f[ONE] -= f64::from(regime.slide) * self.ext.f_c;
-        f -= Self::current(c, regime.conduct) * force_per_current;
-        if regime.stop != 0 && !regime.clipped {
-            f -= self.stop_force(regime.stop);
+        self.forces(c, regime).acceleration(m_eq, force_per_current)
+    }
+
+    /// The forces on the sliding rod in `regime` apart from the
+    /// transmission's mass and force per current, which efficiency model 1's
+    /// power directions change.
+    fn forces(&self, c: &Coefficients, regime: Regime) -> Forces {
+        let mut before = -Self::base_acceleration(c) * c.m;
+        before[Z] -= c.k;
+        before[V] -= self.ext.c_v;
+        before[ONE] -= f64::from(regime.slide) * self.ext.f_c;
+        Forces {
+            before,
+            current: Self::current(c, regime.conduct),
+            stop: (regime.stop != 0 && !regime.clipped).then(|| self.stop_force(regime.stop)),
         }
-        f / m_eq
     }
 
     fn matrix(&self, c: &Coefficients, regime: Regime) -> Mat {
@@ -3995,6 +4046,71 @@ mod tests {
         m[(S, C)] = 1.0;
         m[(Z, S)] = 1.0;
         assert_eq!(Layout::of(&m), Layout::Dense);
+    }
+
+    #[test]
+    fn the_power_directions_are_those_of_the_largest_margin_ahead() {
+        // resolve_power's margins from dot products against the torque rows
+        // themselves and the matrix's rate, at states spread over a cycle,
+        // sliding either way, on a stop or not, conducting or not.
+        let h = ExtendedHarvester::new(
+            Params::PAPER,
+            Extensions {
+                efficiency_model: 1,
+                ..ALL
+            },
+            Inputs::PAPER.r_load,
+            0.0,
+        );
+        let c = h.coefficients();
+        let mut checked = 0;
+        for k in 0..200 {
+            let phase = f64::from(k) * 0.0314;
+            let xi = vector([
+                1e-3 * phase.sin(),
+                0.2 * (1.7 * phase).cos(),
+                phase.sin(),
+                phase.cos(),
+                1.0,
+                0.3 * (2.3 * phase).sin(),
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            ]);
+            for (slide, stop, clipped, conduct, _) in regimes_but_the_screw().filter(|r| r.0 != 0 && r.4 == 1) {
+                let regime = Regime {
+                    slide,
+                    stop,
+                    clipped,
+                    conduct,
+                    gear: 1,
+                    screw: 1,
+                };
+                let margin = |r: Regime| {
+                    let (motor, screw) = h.torques(&c, r);
+                    let rate = h.matrix(&c, r) * xi;
+                    let ahead =
+                        |row: Row, d: i8| f64::from(slide) * f64::from(d) * ((row * xi)[0] + AHEAD * (row * rate)[0]);
+                    ahead(motor, r.gear).min(ahead(screw, r.screw))
+                };
+                let chosen = h.resolve_power(&c, regime, &xi);
+                let best = [(1, 1), (-1, -1), (-1, 1), (1, -1)]
+                    .map(|(gear, screw)| Regime { gear, screw, ..regime })
+                    .into_iter()
+                    .max_by(|a, b| margin(*a).total_cmp(&margin(*b)))
+                    .unwrap();
+                // Apart from near-ties, which rounding may decide either way.
+                let (m_chosen, m_best) = (margin(chosen), margin(best));
+                assert!(
+                    m_chosen >= m_best - 1e-9 * m_best.abs().max(1.0),
+                    "{regime:?} at {phase}: {chosen:?} {m_chosen} against {best:?} {m_best}"
+                );
+                checked += usize::from(chosen != regime);
+            }
+        }
+        // The directions do change over the states.
+        assert!(checked > 100, "{checked}");
     }
 
     /// Every combination of a regime's fields but the screw's direction.
