@@ -519,8 +519,11 @@ fn guid_and_p_avg() -> (CString, u32) {
 }
 
 /// The extension cases timed as whole 20-s runs: those of
-/// physics/examples/bench_extended.rs (`load_type` and `efficiency_model`
-/// set as Integers, as the table declares them).
+/// physics/examples/bench_extended.rs but its stepper-only reference ("extended,
+/// all off") and the two the conformance configurations below stand in for
+/// (the coil behind the bridge, every extension with the power flow);
+/// `load_type` and `efficiency_model` set as Integers, as the table declares
+/// them.
 const EXTENSION_CASES: [(&str, &[(&str, f64)]); 10] = [
     ("viscous c_v = 50", &[("c_v", 50.0)]),
     ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
