@@ -529,6 +529,10 @@ struct Accrual {
     sliding: bool,
     transmission: bool,
     conducting: bool,
+    /// Some energy takes `integral v^2` (viscous friction, a stop's
+    /// damping, the current through the bridge without a coil): else a
+    /// series needs not integrate it.
+    takes_v2: bool,
     /// Friction: `F_c |dz|`, `c_v v^2` while sliding; efficiency model 1's
     /// transmission loss, `(b_r - b) integral z' z''` and `(k_r - k) integral z' I`.
     friction: [f64; 4],
@@ -896,19 +900,19 @@ impl ExtendedHarvester {
     /// screw's `T_g + (J_g + J_b) w_s'` in `regime`, as rows, each scaled to a
     /// force at the rod (times `k_g / d` and `1 / d`, positive factors).
     fn torques(&self, c: &Coefficients, regime: Regime) -> (Row, Row) {
-        Self::torques_with(c, regime, &self.acceleration(c, regime))
+        let a = self.acceleration(c, regime);
+        let motor = Self::current(c, regime.conduct) * c.force_per_current + a * c.motor_inertance;
+        (motor, motor * Self::gear_factor(c, regime.gear) + a * c.screw_inertance)
     }
 
-    /// [`Self::torques`] given the regime's acceleration row `a`.
-    fn torques_with(c: &Coefficients, regime: Regime, a: &Row) -> (Row, Row) {
-        let a = *a;
-        let motor = Self::current(c, regime.conduct) * c.force_per_current + a * c.motor_inertance;
-        let e_g = match regime.gear {
+    /// The gearhead's factor `e_g` in the power direction `gear` (1 where
+    /// none flows).
+    fn gear_factor(c: &Coefficients, gear: i8) -> f64 {
+        match gear {
             1 => c.gear_factors[0],
             -1 => c.gear_factors[1],
             _ => 1.0,
-        };
-        (motor, motor * e_g + a * c.screw_inertance)
+        }
     }
 
     /// Efficiency model 1, sliding in `regime.slide`'s direction: the power
@@ -941,17 +945,13 @@ impl ExtendedHarvester {
         for (gear, screw) in [(1, 1), (-1, -1), (-1, 1), (1, -1)] {
             let r = Regime { gear, screw, ..regime };
             let (m_r, k_r) = Self::transmission(c, r);
-            let e_g = if gear == 1 {
-                c.gear_factors[0]
-            } else {
-                c.gear_factors[1]
-            };
+            let e_g = Self::gear_factor(c, gear);
             // The acceleration row `a`: along the state, along the common
             // rate, and its own entry of `z'`; then along the whole rate.
             let a_x = (bx - k_r * cx - sx) / m_r;
             let a_rate = (br - k_r * cr - sr) / m_r + (bv - k_r * cv - sv) / m_r * a_x;
             let current_rate = cr + cv * a_x;
-            // Self::torques_with's rows, along the state and the rate.
+            // Self::torques' rows, along the state and the rate.
             let motor = [
                 cx * c.force_per_current + a_x * c.motor_inertance,
                 current_rate * c.force_per_current + a_rate * c.motor_inertance,
@@ -1871,6 +1871,7 @@ impl ExtendedHarvester {
                 }
             }
         }
+        a.takes_v2 = [a.friction[1], a.stop_v2, a.i2[1], a.vi[1]].iter().any(|&f| f != 0.0);
         a
     }
 
@@ -2002,6 +2003,17 @@ fn vector(x: [f64; N]) -> Vec10 {
 /// through its general matrix product).
 fn row_dot(g: &Row, x: &Vec10) -> f64 {
     row_dot_first::<N>(g, x)
+}
+
+/// [`row_dot`], over the leading entries only where `leading` (the state
+/// without the external input, whose entries stay zero): the same bits.
+#[inline(always)]
+fn row_dot_if_leading(g: &Row, x: &Vec10, leading: bool) -> f64 {
+    if leading {
+        row_dot_first::<LEAD>(g, x)
+    } else {
+        row_dot(g, x)
+    }
 }
 
 /// [`row_dot`] over the first `K` entries: the same bits where the others
@@ -2192,7 +2204,7 @@ enum Layout {
     /// the acceleration's row, the current's (if `current`), and one entry
     /// in the rows of `z`, the excitation's sine and cosine and the external
     /// input's, whose derivatives are other entries. A Taylor term then
-    /// takes a sixth of the dense product's multiplications.
+    /// takes about half the dense product's multiplications.
     Regime { current: bool },
 }
 
@@ -2446,8 +2458,9 @@ impl Expansion {
         sum * theta * h
     }
 
-    /// The integrals of [`ExtendedHarvester::integrals`] up to `theta`.
-    fn integrals(&self, c: &Coefficients, theta: f64, h: f64) -> [f64; 4] {
+    /// The integrals of [`ExtendedHarvester::integrals`] up to `theta`;
+    /// `v^2`'s only where `v2` (the regime's energies take it), else 0.
+    fn integrals(&self, c: &Coefficients, v2: bool, theta: f64, h: f64) -> [f64; 4] {
         let coil = c.l_coil > 0.0;
         let n = self.len;
         let component = |k: usize| {
@@ -2462,7 +2475,7 @@ impl Expansion {
         let v = component(V);
         let current = coil && moves(I);
         let i = if current { component(I) } else { [0.0; MAX_TERMS] };
-        let v2 = if moves(V) {
+        let v2 = if v2 && moves(V) {
             self.square_integral(&v, theta, h)
         } else {
             0.0
@@ -2498,13 +2511,7 @@ impl Expansion {
     /// at 1. Newton's method on the polynomial, each iterate judged on the
     /// state itself, so that `g` is > 0 at the time returned.
     fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10) {
-        let dot = |g: &Row, x: &Vec10| {
-            if self.leading {
-                row_dot_first::<LEAD>(g, x)
-            } else {
-                row_dot(g, x)
-            }
-        };
+        let dot = |g: &Row, x: &Vec10| row_dot_if_leading(g, x, self.leading);
         let c = self.along(g);
         let (g0, g1) = (c[0], dot(g, at_one));
         // The derivative's coefficients, once.
@@ -2668,16 +2675,7 @@ fn march(
             *c += dc;
         }
     };
-    // Without the external input its entries stay zero: the dot products
-    // over the leading entries, the same bits.
     let leading = without_external(&xi.data.0[0]);
-    let dot = |g: &Row, x: &Vec10| {
-        if leading {
-            row_dot_first::<LEAD>(g, x)
-        } else {
-            row_dot(g, x)
-        }
-    };
     for j in 0..count {
         e.expand(&d.matrix, d.layout, d.norm, &d.weights, &x, h);
         // The last sub-interval ends at the cached piece's end where given:
@@ -2689,7 +2687,7 @@ fn march(
         let switch = d
             .exits
             .iter()
-            .filter(|(_, g)| dot(g, &x_end) > 0.0)
+            .filter(|(_, g)| row_dot_if_leading(g, &x_end, leading) > 0.0)
             .map(|&(exit, g)| {
                 let (theta, at) = e.locate(&g, WIDTH / h, &x_end);
                 (exit, theta, at)
@@ -2707,7 +2705,7 @@ fn march(
                     p.integrals_for(c, &xi.data.0[0], &change, tau)
                 }
                 None => {
-                    add(&mut total, e.integrals(c, theta, h));
+                    add(&mut total, e.integrals(c, d.accrual.takes_v2, theta, h));
                     total
                 }
             };
@@ -2720,7 +2718,7 @@ fn march(
         }
         match primitive {
             Some(_) => add_change(e, 1.0),
-            None => add(&mut total, e.integrals(c, 1.0, h)),
+            None => add(&mut total, e.integrals(c, d.accrual.takes_v2, 1.0, h)),
         }
         x = x_end;
     }
@@ -3987,7 +3985,8 @@ mod tests {
                 let product = h.matrix(&c, r) * xi;
                 let rate = ExtendedHarvester::rate_with(&c, r, &a, &xi);
                 for k in 0..N {
-                    // The same terms, summed in another order: rounding.
+                    // The same sums as the matrix's; nalgebra's product may
+                    // order them otherwise: rounding.
                     let scale = 1e-15 * (1.0 + product[k].abs());
                     assert!(
                         (rate[k] - product[k]).abs() <= scale,
@@ -4244,9 +4243,11 @@ mod tests {
                     closed += 1;
                 }
                 let s = scale(&xi);
+                // A regime whose energies do not take v^2 leaves its series'.
+                let takes_v2 = h.cache.regime().accrual.takes_v2;
                 let differ = |a: &[f64; 4], b: &[f64; 4]| {
                     (0..4)
-                        .filter(|&k| used[k])
+                        .filter(|&k| used[k] && (k != 0 || takes_v2))
                         .map(|k| (a[k] - b[k]).abs() / b[k].abs().max(1e-300))
                         .fold(0.0, f64::max)
                 };
