@@ -644,6 +644,10 @@ impl PieceCache {
         &self.regimes[self.current]
     }
 
+    fn regime_mut(&mut self) -> &mut RegimeData {
+        &mut self.regimes[self.current]
+    }
+
     /// [`PieceCache::regime`] and the expansion, for [`march`].
     fn march_parts(&mut self) -> (&RegimeData, &mut Expansion) {
         (&self.regimes[self.current], &mut self.expansion)
@@ -937,7 +941,7 @@ impl ExtendedHarvester {
         // products of the forces, shared. The rate `M xi` is the same but
         // for its acceleration's entry, `z'' = a . xi`.
         let f = self.forces(c, regime);
-        let common = Self::rate_with(c, regime, &Row::zeros(), xi);
+        let common = Self::rate_but_the_acceleration(c, regime, xi);
         let stop = f.stop.unwrap_or_else(Row::zeros);
         let at = |x: &Vec10| [row_dot(&f.before, x), row_dot(&f.current, x), row_dot(&stop, x)];
         let ([bx, cx, sx], [br, cr, sr]) = (at(xi), at(&common));
@@ -1011,15 +1015,10 @@ impl ExtendedHarvester {
     }
 
     fn matrix(&self, c: &Coefficients, regime: Regime) -> Mat {
-        Self::matrix_with(c, regime, &self.acceleration(c, regime))
-    }
-
-    /// [`Self::matrix`] given the regime's acceleration row `a`.
-    fn matrix_with(c: &Coefficients, regime: Regime, a: &Row) -> Mat {
         let mut m = Mat::zeros();
         if regime.slide != 0 {
             m[(Z, V)] = 1.0;
-            m.set_row(V, a);
+            m.set_row(V, &self.acceleration(c, regime));
         }
         if c.l_coil > 0.0 && regime.conduct != 0 {
             // L I' = V - D chi - R I.
@@ -1035,14 +1034,13 @@ impl ExtendedHarvester {
         m
     }
 
-    /// `M xi` for [`Self::matrix_with`]'s `M`, without the matrix: row by
-    /// row, the same sums.
-    fn rate_with(c: &Coefficients, regime: Regime, a: &Row, xi: &Vec10) -> Vec10 {
+    /// `M xi` for [`Self::matrix`]'s `M` but its acceleration's entry
+    /// (`z'' = a . xi`, left 0), without the matrix: row by row, the same sums.
+    fn rate_but_the_acceleration(c: &Coefficients, regime: Regime, xi: &Vec10) -> Vec10 {
         let x = &xi.data.0[0];
         let mut rate = [0.0; N];
         if regime.slide != 0 {
             rate[Z] = x[V];
-            rate[V] = row_dot(a, xi);
         }
         if c.l_coil > 0.0 && regime.conduct != 0 {
             rate[I] = c.emf / c.l_coil * x[V]
@@ -1458,7 +1456,7 @@ impl ExtendedHarvester {
             Some(slot) if !(external && self.cache.piece(slot).leading_only) => slot,
             found => self.new_or_completed_piece(c, regime, tau, key, external, found),
         };
-        self.cache.regimes[self.cache.current].last_piece = (tau.to_bits(), slot);
+        self.cache.regime_mut().last_piece = (tau.to_bits(), slot);
         slot
     }
 
@@ -2200,7 +2198,7 @@ fn next_term<const K: usize>(columns: &[[f64; N]; N], layout: Layout, x: &[f64; 
 enum Layout {
     /// Anywhere.
     Dense,
-    /// As in every regime's matrix ([`ExtendedHarvester::matrix_with`]):
+    /// As in every regime's matrix ([`ExtendedHarvester::matrix`]):
     /// the acceleration's row, the current's (if `current`), and one entry
     /// in the rows of `z`, the excitation's sine and cosine and the external
     /// input's, whose derivatives are other entries. A Taylor term then
@@ -2666,16 +2664,18 @@ fn march(
     let h = length / count as f64;
     let mut x = *xi;
     let mut total = [0.0; 4];
-    // The energies from the primitive where the regime has one, on the
-    // increment the sub-intervals add up to; else from the series.
-    let primitive = d.primitive.as_ref().filter(|_| without_external(&xi.data.0[0]));
+    // Without the external input its entries stay zero: the leading ones
+    // only for the exits, and the energies from the primitive where the
+    // regime has one, on the increment the sub-intervals add up to; else
+    // from the series.
+    let leading = without_external(&xi.data.0[0]);
+    let primitive = d.primitive.as_ref().filter(|_| leading);
     let mut change = [0.0; N];
     let mut add_change = |e: &Expansion, theta: f64| {
         for (c, dc) in change.iter_mut().zip(e.change(theta)) {
             *c += dc;
         }
     };
-    let leading = without_external(&xi.data.0[0]);
     for j in 0..count {
         e.expand(&d.matrix, d.layout, d.norm, &d.weights, &x, h);
         // The last sub-interval ends at the cached piece's end where given:
@@ -3959,44 +3959,26 @@ mod tests {
 
     #[test]
     fn the_rate_without_the_matrix_is_its_product() {
-        // Every regime of every extension at once, with and without the
-        // coil, at a state with every entry nonzero.
+        // At a state with every entry nonzero.
         let xi = vector([1e-3, -0.2, 0.3, -0.95, 1.0, 0.4, 0.05, 2.0, -30.0, 500.0]);
-        for ext in [
-            ALL,
-            Extensions { l_coil: 0.0, ..ALL },
-            Extensions {
-                efficiency_model: 1,
-                ..ALL
-            },
-        ] {
-            let h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
-            let c = h.coefficients();
-            for (slide, stop, clipped, conduct, gear) in regimes_but_the_screw() {
-                let r = Regime {
-                    slide,
-                    stop,
-                    clipped,
-                    conduct,
-                    gear,
-                    screw: -gear,
-                };
-                let a = h.acceleration(&c, r);
-                let product = h.matrix(&c, r) * xi;
-                let rate = ExtendedHarvester::rate_with(&c, r, &a, &xi);
-                for k in 0..N {
-                    // The same sums as the matrix's; nalgebra's product may
-                    // order them otherwise: rounding.
-                    let scale = 1e-15 * (1.0 + product[k].abs());
-                    assert!(
-                        (rate[k] - product[k]).abs() <= scale,
-                        "{r:?} entry {k}: {} {}",
-                        rate[k],
-                        product[k]
-                    );
-                }
+        for_every_regime(|h, c, r| {
+            let product = h.matrix(c, r) * xi;
+            let mut rate = ExtendedHarvester::rate_but_the_acceleration(c, r, &xi);
+            if r.slide != 0 {
+                rate[V] = row_dot(&h.acceleration(c, r), &xi);
             }
-        }
+            for k in 0..N {
+                // The same sums as the matrix's; nalgebra's product may
+                // order them otherwise: rounding.
+                let scale = 1e-15 * (1.0 + product[k].abs());
+                assert!(
+                    (rate[k] - product[k]).abs() <= scale,
+                    "{r:?} entry {k}: {} {}",
+                    rate[k],
+                    product[k]
+                );
+            }
+        });
     }
 
     #[test]
@@ -4004,42 +3986,23 @@ mod tests {
         let x = [1e-3, -0.2, 0.3, -0.95, 1.0, 0.4, 0.05, 2.0, -30.0, 500.0];
         let mut leading = x;
         leading[LEAD..].fill(0.0);
-        for ext in [
-            ALL,
-            Extensions { l_coil: 0.0, ..ALL },
-            Extensions {
-                efficiency_model: 1,
-                ..ALL
-            },
-        ] {
-            let h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
-            let c = h.coefficients();
-            for (slide, stop, clipped, conduct, gear) in regimes_but_the_screw() {
-                let r = Regime {
-                    slide,
-                    stop,
-                    clipped,
-                    conduct,
-                    gear,
-                    screw: -gear,
-                };
-                let m = h.matrix(&c, r);
-                let layout = Layout::of(&m);
-                let current = c.l_coil > 0.0 && conduct != 0;
-                assert_eq!(layout, Layout::Regime { current }, "{r:?}");
-                let columns = &m.data.0;
-                assert_eq!(
-                    next_term::<N>(columns, layout, &x, 0.3),
-                    next_term::<N>(columns, Layout::Dense, &x, 0.3),
-                    "{r:?}"
-                );
-                assert_eq!(
-                    next_term::<LEAD>(columns, layout, &leading, 0.3),
-                    next_term::<LEAD>(columns, Layout::Dense, &leading, 0.3),
-                    "{r:?}"
-                );
-            }
-        }
+        for_every_regime(|h, c, r| {
+            let m = h.matrix(c, r);
+            let layout = Layout::of(&m);
+            let current = c.l_coil > 0.0 && r.conduct != 0;
+            assert_eq!(layout, Layout::Regime { current }, "{r:?}");
+            let columns = &m.data.0;
+            assert_eq!(
+                next_term::<N>(columns, layout, &x, 0.3),
+                next_term::<N>(columns, Layout::Dense, &x, 0.3),
+                "{r:?}"
+            );
+            assert_eq!(
+                next_term::<LEAD>(columns, layout, &leading, 0.3),
+                next_term::<LEAD>(columns, Layout::Dense, &leading, 0.3),
+                "{r:?}"
+            );
+        });
         // An entry off the layout: dense.
         let mut m = Mat::zeros();
         m[(S, C)] = 1.0;
@@ -4077,15 +4040,8 @@ mod tests {
                 0.0,
                 0.0,
             ]);
-            for (slide, stop, clipped, conduct, _) in regimes_but_the_screw().filter(|r| r.0 != 0 && r.4 == 1) {
-                let regime = Regime {
-                    slide,
-                    stop,
-                    clipped,
-                    conduct,
-                    gear: 1,
-                    screw: 1,
-                };
+            for r in regimes_but_the_screw().filter(|r| r.slide != 0 && r.gear == 1) {
+                let (slide, regime) = (r.slide, Regime { screw: 1, ..r });
                 let margin = |r: Regime| {
                     let (motor, screw) = h.torques(&c, r);
                     let rate = h.matrix(&c, r) * xi;
@@ -4112,18 +4068,42 @@ mod tests {
         assert!(checked > 100, "{checked}");
     }
 
-    /// Every combination of a regime's fields but the screw's direction.
-    fn regimes_but_the_screw() -> impl Iterator<Item = (i8, i8, bool, i8, i8)> {
+    /// Every combination of a regime's fields, the screw's direction
+    /// against the gearhead's.
+    fn regimes_but_the_screw() -> impl Iterator<Item = Regime> {
         let signs = [-1i8, 0, 1];
         signs.into_iter().flat_map(move |slide| {
             signs.into_iter().flat_map(move |stop| {
                 [false, true].into_iter().flat_map(move |clipped| {
                     signs.into_iter().flat_map(move |conduct| {
-                        signs.into_iter().map(move |gear| (slide, stop, clipped, conduct, gear))
+                        signs.into_iter().map(move |gear| Regime {
+                            slide,
+                            stop,
+                            clipped,
+                            conduct,
+                            gear,
+                            screw: -gear,
+                        })
                     })
                 })
             })
         })
+    }
+
+    /// `check` on every regime (as [`regimes_but_the_screw`]) of every
+    /// extension at once, without the coil, and with the power flow.
+    fn for_every_regime(mut check: impl FnMut(&ExtendedHarvester, &Coefficients, Regime)) {
+        let power = Extensions {
+            efficiency_model: 1,
+            ..ALL
+        };
+        for ext in [ALL, Extensions { l_coil: 0.0, ..ALL }, power] {
+            let h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
+            let c = h.coefficients();
+            for r in regimes_but_the_screw() {
+                check(&h, &c, r);
+            }
+        }
     }
 
     #[test]
