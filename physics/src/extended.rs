@@ -1287,42 +1287,26 @@ impl ExtendedHarvester {
         let rate = self.matrix(&c, r) * xi;
         let dot = |row: Row| (row * xi)[0];
         let (z, v) = (xi[Z], xi[V]);
-        let inductive = c.l_coil > 0.0;
-        let conducting = r.conduct != 0 && (r.slide != 0 || inductive);
-        let current = if conducting {
+        // The powers of the energies that accumulate integrates: the same
+        // factors, on `v` for `dz`, `v^2`, `v z''`, `v I`, `I^2` and `|I|`.
+        let a = self.accrual(&c, r);
+        let current = if a.conducting {
             dot(Self::current(&c, r.conduct))
         } else {
             0.0
         };
         let mut friction = 0.0;
-        if r.slide != 0 {
-            friction = self.ext.f_c * f64::from(r.slide) * v + self.ext.c_v * v * v;
-            if c.power_flow {
-                let (m_r, k_r) = Self::transmission(&c, r);
-                let lossless = c.motor_inertance + c.screw_inertance;
-                friction += (m_r - c.m - lossless) * v * rate[V] + (k_r - c.force_per_current) * v * current;
+        if a.sliding {
+            friction = a.friction[0] * f64::from(r.slide) * v + a.friction[1] * v * v;
+            if a.transmission {
+                friction += a.friction[2] * v * rate[V] + a.friction[3] * v * current;
             }
         }
-        let stop = match (r.stop, r.clipped) {
-            (0, _) => 0.0,
-            (side, true) => -self.ext.k_stop * (z - f64::from(side) * self.ext.stroke_max) * v,
-            (_, false) => self.ext.c_stop * v * v,
+        let stop = match a.clipped_at {
+            Some(edge) => -self.ext.k_stop * (z - edge) * v,
+            None => a.stop_v2 * v * v,
         };
         let (i2, i_abs) = (current * current, f64::from(r.conduct) * current);
-        let (mut load, mut diode, mut bat) = (0.0, 0.0, 0.0);
-        if conducting {
-            match self.ext.load_type {
-                0 => load = self.r_load * i2,
-                1 => {
-                    load = self.r_load * i2;
-                    diode = 2.0 * self.ext.v_d * i_abs;
-                }
-                _ => {
-                    diode = 2.0 * self.ext.v_d * i_abs;
-                    bat = self.ext.v_bat * i_abs + self.ext.r_bat * i2;
-                }
-            }
-        }
         let body_acceleration = dot(self.acceleration(&c, r) + Self::base_acceleration(&c));
         Rates {
             velocity: rate[Z],
@@ -1331,12 +1315,12 @@ impl ExtendedHarvester {
             base_velocity: rate[YV],
             base_acceleration: rate[A],
             input: c.m * body_acceleration * dot(Self::base_velocity(&c)),
-            load,
-            internal: if conducting { self.params.r_int * i2 } else { 0.0 },
+            load: a.load * i2,
+            internal: a.internal * i2,
             friction,
             stop,
-            diode,
-            bat,
+            diode: a.diode * i_abs,
+            bat: a.bat[0] * i_abs + a.bat[1] * i2,
         }
     }
 
