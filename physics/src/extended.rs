@@ -1401,10 +1401,14 @@ impl ExtendedHarvester {
         ]
     }
 
-    /// [`Self::forms`] that the energies take: the coil's with a coil only,
-    /// `z' I` for the power flow's loss.
+    /// [`Self::forms`] that the energies take: `v^2` where an energy takes it
+    /// ([`Accrual::takes_v2`]; not the rod's behind a blocking bridge without
+    /// viscous friction, which is undamped and whose `integral v^2` has no
+    /// primitive), the coil's with a coil only, `z' I` for the power flow's
+    /// loss.
     fn wanted_forms(&self, c: &Coefficients, regime: Regime) -> [Option<Pairing>; 4] {
-        let wanted = [true, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
+        let takes_v2 = self.accrual(c, regime).takes_v2;
+        let wanted = [takes_v2, c.l_coil > 0.0, true, c.l_coil > 0.0 && c.power_flow];
         let mut pairings = [None; 4];
         for ((pairing, form), wanted) in pairings.iter_mut().zip(self.forms(c, regime)).zip(wanted) {
             *pairing = wanted.then_some(form);
@@ -2817,8 +2821,15 @@ impl Primitive {
                     *qij = 0.5 * scale * (x[i] * y[j] + y[i] * x[j]) * d[i] * d[j];
                 }
             }
-            // A^T P_dd + P_dd A = Q_dd.
-            let p_dd = sylvester(&a, nd, &a, nd, &block(dynamic, dynamic, &q))?;
+            // A^T P_dd + P_dd A = Q_dd; 0 for a form without dynamic pairs
+            // (the base's power), whose Sylvester equation may be singular
+            // (an undamped rod) though 0 solves it.
+            let q_dd = block(dynamic, dynamic, &q);
+            let p_dd = if q_dd.iter().flatten().all(|&v| v == 0.0) {
+                q_dd
+            } else {
+                sylvester(&a, nd, &a, nd, &q_dd)?
+            };
             // A^T P_de + P_de E = Q_de - P_dd B.
             let mut rhs = block(dynamic, excitation, &q);
             for r in 0..nd {
@@ -3879,7 +3890,6 @@ mod tests {
         for ext in [STICKY, STOPS, COIL_BATTERY, ALL, POWER_ALL] {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
             let c = h.coefficients();
-            let used = h.wanted_forms(&c, h.regime).map(|form| form.is_some());
             let mut pieces = Vec::new();
             for step in 0..3000 {
                 h.regime_data(&c, h.regime);
@@ -3889,17 +3899,18 @@ mod tests {
                     let (phi, exact) = h.integrals(&c, &h.cache.regime().matrix, h.regime, &xi, tau);
                     let change = phi * xi - xi;
                     let ours = primitive.integrals_for(&c, &xi.data.0[0], &change.data.0[0], tau);
-                    pieces.push((ours, exact, 1e-9));
+                    let taken = taken_forms(&h, &c);
+                    pieces.push((ours, exact, 1e-9, taken));
                     // A cached piece's forms from it too.
                     let slot = h.piece(&c, h.regime, tau, false);
                     assert!(h.cache.piece(slot).leading_only);
                     let (_, cached) = apply(h.cache.piece(slot), &c, &xi);
-                    pieces.push((cached, exact, 1e-9));
+                    pieces.push((cached, exact, 1e-9, taken));
                 }
                 h.step(1e-3);
             }
             assert!(pieces.len() > 1000, "{ext:?}: {}", pieces.len());
-            assert_integrals_agree(&format!("{ext:?}"), &pieces, used);
+            assert_integrals_agree(&format!("{ext:?}"), &pieces);
         }
         // A piece made for the leading entries and completed for the
         // external input holds the same bits as one made for both at once,
@@ -3922,9 +3933,11 @@ mod tests {
         assert_eq!(leading.forms[..LEAD_PAIRS], whole.forms[..LEAD_PAIRS]);
         assert_eq!(completed.forms, whole.forms);
         assert!(whole.forms[LEAD_PAIRS..].iter().flatten().any(|&w| w != 0.0));
-        // Behind the battery, blocking, the rod is undamped: its energies
-        // grow secularly at the resonance of its own swing, and no primitive
-        // is kept; viscous friction damps it and brings one.
+        // Behind the battery, blocking, the rod is undamped: `integral v^2`
+        // grows secularly at the resonance of its own swing and has no
+        // primitive; viscous friction damps it and brings one. Without
+        // viscous friction no energy takes `v^2` there, and the base's
+        // power has one.
         let blocking = Regime {
             slide: 1,
             stop: 0,
@@ -3937,7 +3950,12 @@ mod tests {
             let mut h = ExtendedHarvester::new(Params::PAPER, Extensions { c_v, ..BATTERY }, Inputs::PAPER.r_load, 0.0);
             let c = h.coefficients();
             h.regime_data(&c, blocking);
-            assert_eq!(h.cache.regime().primitive.is_some(), kept, "c_v = {c_v}");
+            let d = h.cache.regime();
+            let every_form = h.forms(&c, blocking).map(Some);
+            let with_v2 = Primitive::new(&d.matrix, &every_form, &d.weights.map(|w| 1.0 / w));
+            assert_eq!(with_v2.is_some(), kept, "c_v = {c_v}");
+            assert_eq!(d.accrual.takes_v2, kept, "c_v = {c_v}");
+            assert!(d.primitive.is_some(), "c_v = {c_v}");
         }
     }
 
@@ -4134,7 +4152,17 @@ mod tests {
         }
     }
 
-    /// Each piece's integrals `(ours, reference, relative)` within `relative`
+    /// A piece's integrals, ours and the reference's, the relative bound and
+    /// which integrals its regime's energies take.
+    type Checked = ([f64; 4], [f64; 4], f64, [bool; 4]);
+
+    /// Which integrals the energies take in `h`'s regime.
+    fn taken_forms(h: &ExtendedHarvester, c: &Coefficients) -> [bool; 4] {
+        h.wanted_forms(c, h.regime).map(|form| form.is_some())
+    }
+
+    /// Each piece's integrals `(ours, reference, relative, taken)`, those its
+    /// regime's energies take ([`ExtendedHarvester::wanted_forms`]), within `relative`
     /// of the reference's, or 1e-9 of the integral's mean over the pieces:
     /// a primitive's integrals are differences of forms across the regime's
     /// whole motion (its steady swing, a static offset), and round relative
@@ -4142,10 +4170,12 @@ mod tests {
     /// a piece at a reversal, whose `v^2` is 1e-5 of the mean). 1e-9 of the
     /// mean on each of a run's switches (a tenth of its steps) stays below
     /// 1e-10 of the run's energies, within the balance's 1e-9.
-    fn assert_integrals_agree(label: &str, pieces: &[([f64; 4], [f64; 4], f64)], used: [bool; 4]) {
-        for k in (0..4).filter(|&k| used[k]) {
-            let mean = pieces.iter().map(|p| p.1[k].abs()).sum::<f64>() / pieces.len().max(1) as f64;
-            for (a, b, relative) in pieces {
+    fn assert_integrals_agree(label: &str, pieces: &[Checked]) {
+        for k in 0..4 {
+            // Each integral where the piece's regime takes it.
+            let taken: Vec<_> = pieces.iter().filter(|p| p.3[k]).collect();
+            let mean = taken.iter().map(|p| p.1[k].abs()).sum::<f64>() / taken.len().max(1) as f64;
+            for (a, b, relative, _) in taken {
                 let error = (a[k] - b[k]).abs();
                 assert!(
                     error <= relative * b[k].abs() + 1e-9 * mean,
@@ -4180,10 +4210,6 @@ mod tests {
             let mut h = ExtendedHarvester::new(Params::PAPER, ext, Inputs::PAPER.r_load, 0.0);
             let (mut through, mut exits, mut closed) = (0, 0, 0);
             let mut pieces = Vec::new();
-            // The integrals the energies take (I^2 with a coil, v I with
-            // power flow too): the stepper's own choice.
-            let c = h.coefficients();
-            let used = h.wanted_forms(&c, h.regime).map(|form| form.is_some());
             for _ in 0..2000 {
                 let c = h.coefficients();
                 let xi = h.xi_with(&c);
@@ -4197,21 +4223,23 @@ mod tests {
                 let (d, e) = h.cache.march_parts();
                 let with_primitive = march(d, &c, &xi, length, None, e).expect("not stiff");
                 let exact = h.exponential_piece(&c, &xi, length, None);
+                // The integrals the energies take (v^2 where an energy takes
+                // it, I^2 with a coil, v I with power flow too): the
+                // stepper's own choice; the series leaves the others.
+                let taken = taken_forms(&h, &c);
                 if h.cache.regime().primitive.is_some() {
                     let relative = if matches!(exact, Outcome::Exit { .. }) {
                         1e-7
                     } else {
                         1e-9
                     };
-                    pieces.push((integrals_of(&with_primitive), integrals_of(&exact), relative));
+                    pieces.push((integrals_of(&with_primitive), integrals_of(&exact), relative, taken));
                     closed += 1;
                 }
                 let s = scale(&xi);
-                // A regime whose energies do not take v^2 leaves its series'.
-                let takes_v2 = h.cache.regime().accrual.takes_v2;
                 let differ = |a: &[f64; 4], b: &[f64; 4]| {
                     (0..4)
-                        .filter(|&k| used[k] && (k != 0 || takes_v2))
+                        .filter(|&k| taken[k])
                         .map(|k| (a[k] - b[k]).abs() / b[k].abs().max(1e-300))
                         .fold(0.0, f64::max)
                 };
@@ -4249,13 +4277,11 @@ mod tests {
                 }
                 h.step(1e-3);
             }
-            assert_integrals_agree(&format!("{ext:?}"), &pieces, used);
-            // The primitive takes most pieces but behind the battery (whose
-            // blocking bridge leaves the rod undamped).
-            assert!(
-                closed > if ext.load_type == 2 && ext.c_v == 0.0 { 0 } else { 1000 },
-                "{ext:?}: {closed}"
-            );
+            assert_integrals_agree(&format!("{ext:?}"), &pieces);
+            // The primitive takes most pieces, behind the battery too (whose
+            // blocking bridge leaves the rod undamped, its energies without
+            // `v^2`).
+            assert!(closed > 1000, "{ext:?}: {closed}");
             assert!(through > 1000 && exits > 10, "{ext:?}: {through} {exits}");
         }
         // The coil into the resistor through the bridge (R / L = 5e4 / s) is
@@ -4288,7 +4314,12 @@ mod tests {
                 } else {
                     1e-9
                 };
-                pieces.push((integrals_of(&ladder), integrals_of(&exact), relative));
+                pieces.push((
+                    integrals_of(&ladder),
+                    integrals_of(&exact),
+                    relative,
+                    taken_forms(&h, &c),
+                ));
                 match (ladder, exact) {
                     (Outcome::Through { end: a, .. }, Outcome::Through { end: b, .. }) => {
                         assert!((a - b).amax() < 1e-13 * s, "{a} vs {b}");
@@ -4317,7 +4348,7 @@ mod tests {
             }
             h.step(1e-3);
         }
-        assert_integrals_agree("coil, bridge", &pieces, [true, true, true, false]);
+        assert_integrals_agree("coil, bridge", &pieces);
         assert!(
             stiff > 100 && exits >= 5 && h.switches > 10,
             "{stiff} {exits} {}",
