@@ -2370,6 +2370,20 @@ impl Expansion {
         vector(x)
     }
 
+    /// The state at `theta` and `xi(theta h) - xi(0)` ([`Expansion::change`]),
+    /// the state as the start plus the change: the same bits as
+    /// [`Expansion::at`]'s, whose Horner steps before the constant term are
+    /// the change's times `theta` (`fl(fl(y theta) + p) theta` both ways),
+    /// for one pass where both are wanted.
+    fn at_and_change(&self, theta: f64) -> (Vec10, [f64; N]) {
+        let change = self.change(theta);
+        let mut x = self.p[0];
+        for (x, dx) in x.iter_mut().zip(&change) {
+            *x += dx;
+        }
+        (vector(x), change)
+    }
+
     /// `xi(theta h) - xi(0)`, by Horner's rule without the constant term:
     /// rounded relative to the increment, not to the state.
     fn change(&self, theta: f64) -> [f64; N] {
@@ -2495,8 +2509,10 @@ impl Expansion {
     /// Where `g . xi` crosses 0 upwards in `(0, 1]` (as [`locate`], in
     /// `theta`, to `width`), given `g . at_one > 0` for the state `at_one`
     /// at 1. Newton's method on the polynomial, each iterate judged on the
-    /// state itself, so that `g` is > 0 at the time returned.
-    fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10) {
+    /// state itself, so that `g` is > 0 at the time returned. With the
+    /// state there its change ([`Expansion::at_and_change`]), unless it is
+    /// `at_one`.
+    fn locate(&self, g: &Row, width: f64, at_one: &Vec10) -> (f64, Vec10, Option<[f64; N]>) {
         let dot = |g: &Row, x: &Vec10| row_dot_if_leading(g, x, self.leading);
         let c = self.along(g);
         let (g0, g1) = (c[0], dot(g, at_one));
@@ -2523,15 +2539,19 @@ impl Expansion {
         };
         let hi = bracket(g0, g1, width, None, scalar, rate);
         if hi < 1.0 {
-            let x = self.at(hi);
+            let (x, change) = self.at_and_change(hi);
             if dot(g, &x) > 0.0 {
-                return (hi, x);
+                return (hi, x, Some(change));
             }
         }
         // From the scalar's crossing, a width or two from the state's.
         let hi = bracket(g0, g1, width, Some(hi), |t| dot(g, &self.at(t)), rate);
-        let x = if hi < 1.0 { self.at(hi) } else { *at_one };
-        (hi, x)
+        if hi < 1.0 {
+            let (x, change) = self.at_and_change(hi);
+            (hi, x, Some(change))
+        } else {
+            (hi, *at_one, None)
+        }
     }
 }
 
@@ -2659,29 +2679,34 @@ fn march(
     let leading = without_external(&xi.data.0[0]);
     let primitive = d.primitive.as_ref().filter(|_| leading);
     let mut change = [0.0; N];
-    let mut add_change = |e: &Expansion, theta: f64| {
-        for (c, dc) in change.iter_mut().zip(e.change(theta)) {
+    let mut add_change = |e: &Expansion, theta: f64, known: Option<[f64; N]>| {
+        for (c, dc) in change.iter_mut().zip(known.unwrap_or_else(|| e.change(theta))) {
             *c += dc;
         }
     };
     for j in 0..count {
         e.expand(&d.matrix, d.layout, d.norm, &d.weights, &x, h);
         // The last sub-interval ends at the cached piece's end where given:
-        // exact, where the expansion's would only round differently.
-        let x_end = match end.filter(|_| j + 1 == count) {
-            Some(end) => *end,
-            None => e.at(1.0),
+        // exact, where the expansion's would only round differently. The
+        // expansion's end with its change where the primitive takes it.
+        let (x_end, end_change) = match end.filter(|_| j + 1 == count) {
+            Some(end) => (*end, None),
+            None if primitive.is_some() => {
+                let (x, change) = e.at_and_change(1.0);
+                (x, Some(change))
+            }
+            None => (e.at(1.0), None),
         };
         let switch = d
             .exits
             .iter()
             .filter(|(_, g)| row_dot_if_leading(g, &x_end, leading) > 0.0)
             .map(|&(exit, g)| {
-                let (theta, at) = e.locate(&g, WIDTH / h, &x_end);
-                (exit, theta, at)
+                let (theta, at, change) = e.locate(&g, WIDTH / h, &x_end);
+                (exit, theta, at, change)
             })
             .min_by(|a, b| a.1.total_cmp(&b.1));
-        if let Some((exit, theta, at)) = switch {
+        if let Some((exit, theta, at, at_change)) = switch {
             let tau = if theta == 1.0 && j + 1 == count {
                 length
             } else {
@@ -2689,7 +2714,7 @@ fn march(
             };
             let integrals = match primitive {
                 Some(p) => {
-                    add_change(e, theta);
+                    add_change(e, theta, at_change);
                     p.integrals_for(c, &xi.data.0[0], &change, tau)
                 }
                 None => {
@@ -2705,7 +2730,7 @@ fn march(
             });
         }
         match primitive {
-            Some(_) => add_change(e, 1.0),
+            Some(_) => add_change(e, 1.0, end_change),
             None => add(&mut total, e.integrals(c, d.accrual.takes_v2, 1.0, h)),
         }
         x = x_end;
@@ -4010,6 +4035,32 @@ mod tests {
         m[(S, C)] = 1.0;
         m[(Z, S)] = 1.0;
         assert_eq!(Layout::of(&m), Layout::Dense);
+    }
+
+    #[test]
+    fn an_expansions_state_from_its_change_is_its_state() {
+        // at_and_change's state, the start plus the change, against Horner's
+        // rule on every term: the same bits, with the external input and
+        // without, in every regime, at times within the sub-interval and at
+        // its end.
+        let x = [1e-3, -0.2, 0.3, -0.95, 1.0, 0.4, 0.05, 2.0, -30.0, 500.0];
+        let mut leading = x;
+        leading[LEAD..].fill(0.0);
+        for_every_regime(|h, c, r| {
+            let m = h.matrix(c, r);
+            let scales = balance(&m);
+            let (norm, weights) = (balanced_norm(&m, &scales), scales.map(|d| 1.0 / d));
+            for start in [x, leading] {
+                let mut e = Expansion::empty();
+                e.expand(&m, Layout::of(&m), norm, &weights, &vector(start), 1e-3);
+                assert!(e.len > 3, "{r:?}: {}", e.len);
+                for theta in [1e-6, 0.1, 0.37, 0.999, 1.0] {
+                    let (at, change) = e.at_and_change(theta);
+                    assert_eq!(at.map(f64::to_bits), e.at(theta).map(f64::to_bits), "{r:?} at {theta}");
+                    assert_eq!(change, e.change(theta), "{r:?} at {theta}");
+                }
+            }
+        });
     }
 
     #[test]
