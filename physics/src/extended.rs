@@ -18,8 +18,8 @@
 //! exit is then a scalar polynomial, and every energy the difference of the
 //! regime's primitive at both ends (a quadratic form `P` with `M^T P + P M =
 //! Q` less a form constant along the excitation; see `Primitive`) or,
-//! where an undamped regime has none, the integral of a product of two
-//! polynomials. Regimes too
+//! where a regime has none (near a resonance, with the external input),
+//! the integral of a product of two polynomials. Regimes too
 //! stiff for a few expansions (a coil's `R / L` into the resistor) take
 //! cached exponentials of halved lengths down to where an expansion reaches.
 //!
