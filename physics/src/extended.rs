@@ -2697,15 +2697,16 @@ fn march(
             }
             None => (e.at(1.0), None),
         };
-        let switch = d
-            .exits
-            .iter()
-            .filter(|(_, g)| row_dot_if_leading(g, &x_end, leading) > 0.0)
-            .map(|&(exit, g)| {
-                let (theta, at, change) = e.locate(&g, WIDTH / h, &x_end);
-                (exit, theta, at, change)
-            })
-            .min_by(|a, b| a.1.total_cmp(&b.1));
+        // The earliest crossing (the first of equals).
+        let mut switch: Option<(Exit, f64, Vec10, Option<[f64; N]>)> = None;
+        for (exit, g) in d.exits.iter() {
+            if row_dot_if_leading(g, &x_end, leading) > 0.0 {
+                let (theta, at, change) = e.locate(g, WIDTH / h, &x_end);
+                if switch.as_ref().is_none_or(|s| theta < s.1) {
+                    switch = Some((*exit, theta, at, change));
+                }
+            }
+        }
         if let Some((exit, theta, at, at_change)) = switch {
             let tau = if theta == 1.0 && j + 1 == count {
                 length
