@@ -4009,11 +4009,18 @@ mod tests {
         });
     }
 
-    #[test]
-    fn a_taylor_term_over_the_regimes_layout_is_the_dense_products() {
+    /// A state with every entry nonzero, and the same without the external
+    /// input's.
+    fn states_with_and_without_the_external_input() -> [[f64; N]; 2] {
         let x = [1e-3, -0.2, 0.3, -0.95, 1.0, 0.4, 0.05, 2.0, -30.0, 500.0];
         let mut leading = x;
         leading[LEAD..].fill(0.0);
+        [x, leading]
+    }
+
+    #[test]
+    fn a_taylor_term_over_the_regimes_layout_is_the_dense_products() {
+        let [x, leading] = states_with_and_without_the_external_input();
         for_every_regime(|h, c, r| {
             let m = h.matrix(c, r);
             let layout = Layout::of(&m);
@@ -4044,9 +4051,7 @@ mod tests {
         // rule on every term: the same bits, with the external input and
         // without, in every regime, at times within the sub-interval and at
         // its end.
-        let x = [1e-3, -0.2, 0.3, -0.95, 1.0, 0.4, 0.05, 2.0, -30.0, 500.0];
-        let mut leading = x;
-        leading[LEAD..].fill(0.0);
+        let [x, leading] = states_with_and_without_the_external_input();
         for_every_regime(|h, c, r| {
             let m = h.matrix(c, r);
             let scales = balance(&m);
