@@ -1476,20 +1476,25 @@ impl ExtendedHarvester {
         let d = self.cache.regime();
         let (m, primitive) = (d.matrix, d.primitive);
         // A regime with a primitive takes its leading pairs' forms from it
-        // (an exponential, not Van Loan's of twice the size), and the rest,
-        // where needed, from Van Loan's.
+        // and its leading block's exponential from one of that block alone
+        // (6 x 6: a fifth of the work; the external input's block does not
+        // depend on the rest, so it is the whole exponential's), and the
+        // rest, where needed, from Van Loan's of the whole.
         let leading_only = primitive.is_some() && !external;
-        let pairings = if leading_only {
-            [None; 4]
+        let (mut phi, grams, mut increment) = if leading_only {
+            (Mat::zeros(), [Mat::zeros(); 4], Mat::zeros())
         } else {
-            self.wanted_forms(c, regime)
+            van_loan(&m, &self.wanted_forms(c, regime), tau)
         };
-        let (phi, grams, increment) = van_loan(&m, &pairings, tau);
         let mut forms = [[0.0; 4]; PAIRS];
         if !leading_only {
             gram_forms(&grams, &mut forms);
         }
         if let Some(primitive) = primitive {
+            let block = m.fixed_view::<LEAD, LEAD>(0, 0).into_owned();
+            let (phi_lead, _, increment_lead) = van_loan(&block, &[None; 4], tau);
+            phi.fixed_view_mut::<LEAD, LEAD>(0, 0).copy_from(&phi_lead);
+            increment.fixed_view_mut::<LEAD, LEAD>(0, 0).copy_from(&increment_lead);
             primitive.leading_forms(&increment, tau, &mut forms);
         }
         let current_moves = c.l_coil > 0.0 && regime.conduct != 0;
@@ -1504,18 +1509,21 @@ impl ExtendedHarvester {
         )
     }
 
-    /// The pairs with the external input of the piece in `slot`, which had
-    /// the leading ones only: the same exponential and leading forms as if
-    /// made with every pair at once.
+    /// The pairs and the exponential's columns with the external input of
+    /// the piece in `slot`, which had the leading ones only: the same bits
+    /// as if made with every pair at once.
     #[cold]
     #[inline(never)]
     fn complete_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, slot: usize) {
         let m = self.cache.regime().matrix;
-        let (_, grams, _) = van_loan(&m, &self.wanted_forms(c, regime), tau);
+        let (phi, grams, _) = van_loan(&m, &self.wanted_forms(c, regime), tau);
         let mut forms = [[0.0; 4]; PAIRS];
         gram_forms(&grams, &mut forms);
         let piece = self.cache.piece_mut(slot);
         piece.forms[LEAD_PAIRS..].copy_from_slice(&forms[LEAD_PAIRS..]);
+        // The external input's columns (its rows below the leading block
+        // are zero in the leading columns, and stay so).
+        piece.phi[LEAD..].copy_from_slice(&phi.data.0[LEAD..]);
         piece.leading_only = false;
     }
 
@@ -2232,13 +2240,13 @@ fn balanced_norm(m: &Mat, d: &[f64; N]) -> f64 {
 
 /// The diagonal `D` (of powers of 2, so that scaling by it is exact) that
 /// balances the rows of `D^-1 M D` against its columns (Parlett and Reinsch).
-fn balance(m: &Mat) -> [f64; N] {
-    let mut d = [1.0f64; N];
+fn balance<const D: usize>(m: &SMatrix<f64, D, D>) -> [f64; D] {
+    let mut d = [1.0f64; D];
     for _ in 0..30 {
         let mut changed = false;
-        for i in 0..N {
+        for i in 0..D {
             let (mut column, mut row) = (0.0, 0.0);
-            for j in (0..N).filter(|&j| j != i) {
+            for j in (0..D).filter(|&j| j != i) {
                 column += m[(j, i)].abs() * d[i] / d[j];
                 row += m[(i, j)].abs() * d[j] / d[i];
             }
@@ -3092,22 +3100,29 @@ fn exp(m: &Mat, h: f64) -> Mat {
 /// evaluated by Horner's rule on the blocks needed only, `exp(M h0)` once
 /// for every form, and each `Q`, of rank two, multiplied as its rows: about
 /// 200 000 instructions for a piece of three forms, against 350 000 for an
-/// exponential for each form.
-fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4], Mat) {
+/// exponential for each form. Of any size: a piece's leading block alone
+/// takes one of 6 x 6 (see [`ExtendedHarvester::new_piece`]).
+#[allow(clippy::type_complexity)]
+fn van_loan<const D: usize>(
+    m: &SMatrix<f64, D, D>,
+    pairings: &[Option<(SMatrix<f64, 1, D>, SMatrix<f64, 1, D>, f64)>; 4],
+    tau: f64,
+) -> (SMatrix<f64, D, D>, [SMatrix<f64, D, D>; 4], SMatrix<f64, D, D>) {
+    type Square<const D: usize> = SMatrix<f64, D, D>;
     const DEGREE: usize = 14;
     // exp(M t) = D exp(B t) D^-1 for B = D^-1 M D, and a form's Gram
     // D^-1 G_B D^-1, G_B that of `D Q D`, whose rows are the rows times D.
     let d_scale = balance(m);
     let (scale, unscale) = (
-        Mat::from_diagonal(&Vec10::from_iterator(d_scale)),
-        Mat::from_diagonal(&Vec10::from_iterator(d_scale.map(|x| 1.0 / x))),
+        Square::<D>::from_diagonal(&SMatrix::<f64, D, 1>::from_iterator(d_scale)),
+        Square::<D>::from_diagonal(&SMatrix::<f64, D, 1>::from_iterator(d_scale.map(|x| 1.0 / x))),
     );
     let m = &(unscale * m * scale);
     let pairings = &pairings.map(|p| p.map(|(x, y, w)| (x * scale, y * scale, w)));
     // The larger of the norms of M (for exp(M h0)) and of M^T (for the form's block).
-    let norm = (0..N)
+    let norm = (0..D)
         .map(|i| m.row(i).iter().map(|x| x.abs()).sum::<f64>())
-        .chain((0..N).map(|j| m.column(j).iter().map(|x| x.abs()).sum::<f64>()))
+        .chain((0..D).map(|j| m.column(j).iter().map(|x| x.abs()).sum::<f64>()))
         .fold(0.0, f64::max);
     let mut doublings = 0;
     let mut h0 = tau;
@@ -3117,10 +3132,10 @@ fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4
     }
     let (p, r) = (-m.transpose() * h0, m * h0);
     // T <- I + C T / k, C = [[p, Q h0], [0, r]], T = [[., b], [0, d]] for each form.
-    let (mut b, mut d) = ([Mat::zeros(); 4], Mat::identity());
+    let (mut b, mut d) = ([Square::<D>::zeros(); 4], Square::<D>::identity());
     // `exp(M h0) - 1`, apart: small over a short piece, where the
     // exponential itself rounds it to its own ulp.
-    let mut increment = Mat::zeros();
+    let mut increment = Square::<D>::zeros();
     for k in (1..=DEGREE).rev() {
         let inv = 1.0 / k as f64;
         for (b, pairing) in b.iter_mut().zip(pairings) {
@@ -3135,10 +3150,10 @@ fn van_loan(m: &Mat, pairings: &[Option<Pairing>; 4], tau: f64) -> (Mat, [Mat; 4
         if k == 1 {
             increment = rest;
         }
-        d = rest + Mat::identity();
+        d = rest + Square::<D>::identity();
     }
     let mut phi = d;
-    let mut grams = [Mat::zeros(); 4];
+    let mut grams = [Square::<D>::zeros(); 4];
     for ((gram, b), pairing) in grams.iter_mut().zip(&b).zip(pairings) {
         if pairing.is_some() {
             *gram = phi.transpose() * b;
@@ -3954,8 +3969,22 @@ mod tests {
         let slot = fresh.piece(&c, fresh.regime, 1e-3, true);
         let whole = *fresh.cache.piece(slot);
         assert!(!completed.leading_only && !whole.leading_only);
-        assert_eq!(leading.phi, whole.phi);
+        // The leading piece holds the leading columns of the exponential
+        // (from the leading block's own, 6 x 6), the others the whole; both
+        // that of the whole matrix but for rounding.
+        assert_eq!(leading.phi[..LEAD], whole.phi[..LEAD]);
         assert_eq!(completed.phi, whole.phi);
+        let reference = exp(&h.cache.regime().matrix, 1e-3);
+        for (j, column) in whole.phi.iter().enumerate() {
+            for (i, &entry) in column.iter().enumerate() {
+                let scale = 1e-14 * (1.0 + reference[(i, j)].abs());
+                assert!(
+                    (entry - reference[(i, j)]).abs() < scale,
+                    "({i}, {j}): {entry} vs {}",
+                    reference[(i, j)]
+                );
+            }
+        }
         assert_eq!(leading.forms[..LEAD_PAIRS], whole.forms[..LEAD_PAIRS]);
         assert_eq!(completed.forms, whole.forms);
         assert!(whole.forms[LEAD_PAIRS..].iter().flatten().any(|&w| w != 0.0));
