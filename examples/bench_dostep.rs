@@ -21,7 +21,8 @@
 //! Measured, not asserted.
 //!
 //! With `-- --extensions`: whole 20-s runs with the opt-in extensions on, each
-//! case against the model with them off, the two run in turn.
+//! case against the model with them off, the two run in turn, on fresh copies
+//! of the library (a file's placement moves its time).
 
 use fmu_framework::Model;
 use libc::{c_char, c_int, c_uint, c_void, size_t};
@@ -733,18 +734,49 @@ fn main() {
     println!("fmi2DoStep / floor = {ratio:.2} (target at most 3): {verdict}");
 }
 
+/// How many fresh copies of the library `--extensions` times: the time of
+/// a library's code depends on where its file's pages sit, by up to 20 % on
+/// the shared machine (two byte-identical copies, run in turn, 3.0-3.3x and
+/// 2.5-2.7x), so one file's ratio is one draw; docs/model-notes.md, Sect. 9.
+const COPIES: usize = 4;
+/// Pairs of runs on each copy, after a warm-up.
+const ROUNDS_PER_COPY: usize = 4;
+
 /// `-- --extensions`: whole 20-s runs at 1 ms with each extension case
 /// against the default model, the two taken in turn (the machine's speed
 /// drifts within seconds: a ratio of runs taken apart would show the drift),
-/// 15 times each: the best of each, and the median of the 15 ratios of a run
-/// to the one before it. `ONLY=<text>`: the cases whose names contain it.
+/// [`ROUNDS_PER_COPY`] times on each of [`COPIES`] fresh copies of the
+/// library: the best of each, the median of the ratios of a run to the one
+/// before it, and the range of the copies' medians. `ONLY=<text>`: the cases
+/// whose names contain it.
 fn extensions() {
-    let api = load_library();
+    let (path, origin, extracted) = library();
+    let dir = std::env::temp_dir().join(format!("bench_dostep-copies-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a directory for the copies");
+    let apis: Vec<Api> = (0..COPIES)
+        .map(|k| {
+            let copy = dir.join(format!(
+                "copy{k}-{}",
+                path.file_name().expect("a file").to_string_lossy()
+            ));
+            std::fs::copy(&path, &copy).unwrap_or_else(|e| panic!("cannot copy {}: {e}", path.display()));
+            Api::load(&copy)
+        })
+        .collect();
+    // Loaded: the mappings outlive the files.
+    let _ = std::fs::remove_dir_all(&dir);
+    if let Some(extracted) = extracted {
+        let _ = std::fs::remove_dir_all(extracted);
+    }
+    println!(
+        "library: {} ({origin}), timed from {COPIES} fresh copies",
+        path.display()
+    );
     let (guid, _) = guid_and_p_avg();
     let callbacks = callbacks();
     let description = Description::of("modelDescription/modelDescription.xml");
-    let whole_run = |values: &[(&str, f64)]| {
-        let fmu = Fmu::new(&api, &guid, &callbacks);
+    let whole_run = |api: &Api, values: &[(&str, f64)]| {
+        let fmu = Fmu::new(api, &guid, &callbacks);
         for &(name, value) in values {
             let vr = description.vr(name);
             let integer = <ballscrew_ehsa::ExportedModel as Model>::variables()
@@ -767,19 +799,34 @@ fn extensions() {
     let cases = EXTENSION_CASES.iter().map(|&(name, values)| (name.to_owned(), values));
     let only = std::env::var("ONLY").unwrap_or_default();
     for (name, values) in cases.chain(declared).filter(|(name, _)| name.contains(only.as_str())) {
-        let (off, best, ratio) = interleaved(15, || whole_run(&[]), || whole_run(values));
+        let per_copy: Vec<Vec<(f64, f64)>> = apis
+            .iter()
+            .map(|api| interleaved(ROUNDS_PER_COPY, || whole_run(api, &[]), || whole_run(api, values)))
+            .collect();
+        let best = |t: fn(&(f64, f64)) -> f64| per_copy.iter().flatten().map(t).fold(f64::INFINITY, f64::min);
+        let ratios = |pairs: &mut dyn Iterator<Item = &(f64, f64)>| median(pairs.map(|(off, on)| on / off).collect());
+        let ratio = ratios(&mut per_copy.iter().flatten());
+        let copies: Vec<f64> = per_copy.iter().map(|pairs| ratios(&mut pairs.iter())).collect();
+        let (low, high) = copies
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(l, h), &r| (l.min(r), h.max(r)));
         println!(
-            "{name:<52} best {:>9.3} ms  {ratio:>6.1}x off (best {:.3} ms)",
-            best * 1e3,
-            off * 1e3
+            "{name:<52} best {:>9.3} ms  {ratio:>6.2}x off (best {:.3} ms; copies {low:.2}-{high:.2}x)",
+            best(|p| p.1) * 1e3,
+            best(|p| p.0) * 1e3
         );
     }
 }
 
-/// The best seconds of `a` and of `b`, run in turn `rounds` times (after
-/// one warm-up each), and the median ratio of a run of `b` to the run of `a`
-/// just before it.
-fn interleaved(rounds: usize, mut a: impl FnMut(), mut b: impl FnMut()) -> (f64, f64, f64) {
+/// The median of `values` (the upper one of an even count).
+fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+/// The seconds of `a` and of `b`, run in turn `rounds` times (after one
+/// warm-up each), as pairs.
+fn interleaved(rounds: usize, mut a: impl FnMut(), mut b: impl FnMut()) -> Vec<(f64, f64)> {
     let time = |f: &mut dyn FnMut()| {
         let start = Instant::now();
         f();
@@ -787,9 +834,5 @@ fn interleaved(rounds: usize, mut a: impl FnMut(), mut b: impl FnMut()) -> (f64,
     };
     time(&mut a);
     time(&mut b);
-    let pairs: Vec<(f64, f64)> = (0..rounds).map(|_| (time(&mut a), time(&mut b))).collect();
-    let best = |t: fn(&(f64, f64)) -> f64| pairs.iter().map(t).fold(f64::INFINITY, f64::min);
-    let mut ratios: Vec<f64> = pairs.iter().map(|(ta, tb)| tb / ta).collect();
-    ratios.sort_by(f64::total_cmp);
-    (best(|p| p.0), best(|p| p.1), ratios[rounds / 2])
+    (0..rounds).map(|_| (time(&mut a), time(&mut b))).collect()
 }
