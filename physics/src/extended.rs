@@ -1481,13 +1481,11 @@ impl ExtendedHarvester {
         // depend on the rest, so it is the whole exponential's), and the
         // rest, where needed, from Van Loan's of the whole.
         let leading_only = primitive.is_some() && !external;
-        let (mut phi, grams, mut increment) = if leading_only {
-            (Mat::zeros(), [Mat::zeros(); 4], Mat::zeros())
-        } else {
-            van_loan(&m, &self.wanted_forms(c, regime), tau)
-        };
+        let (mut phi, mut increment) = (Mat::zeros(), Mat::zeros());
         let mut forms = [[0.0; 4]; PAIRS];
         if !leading_only {
+            let grams;
+            (phi, grams, increment) = van_loan(&m, &self.wanted_forms(c, regime), tau);
             gram_forms(&grams, &mut forms);
         }
         if let Some(primitive) = primitive {
@@ -2696,14 +2694,13 @@ fn march(
         e.expand(&d.matrix, d.layout, d.norm, &d.weights, &x, h);
         // The last sub-interval ends at the cached piece's end where given:
         // exact, where the expansion's would only round differently. The
-        // expansion's end with its change where the primitive takes it.
+        // expansion's end with its change, for the primitive.
         let (x_end, end_change) = match end.filter(|_| j + 1 == count) {
             Some(end) => (*end, None),
-            None if primitive.is_some() => {
+            None => {
                 let (x, change) = e.at_and_change(1.0);
                 (x, Some(change))
             }
-            None => (e.at(1.0), None),
         };
         // The earliest crossing (the first of equals).
         let mut switch: Option<(Exit, f64, Vec10, Option<[f64; N]>)> = None;
