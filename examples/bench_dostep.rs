@@ -525,7 +525,7 @@ fn guid_and_p_avg() -> (CString, u32) {
 /// (the coil behind the bridge, every extension with the power flow);
 /// `load_type` and `efficiency_model` set as Integers, as the table declares
 /// them.
-const EXTENSION_CASES: [(&str, &[(&str, f64)]); 10] = [
+const EXTENSION_CASES: [(&str, &[(&str, f64)]); 11] = [
     ("viscous c_v = 50", &[("c_v", 50.0)]),
     ("friction 300/400 N", &[("F_c", 300.0), ("F_s", 400.0)]),
     (
@@ -571,6 +571,20 @@ const EXTENSION_CASES: [(&str, &[(&str, f64)]); 10] = [
     ),
     ("power flow", &[("efficiency_model", 1.0)]),
     ("power flow, battery", &[("efficiency_model", 1.0), ("load_type", 2.0)]),
+    (
+        "all with power flow, +-50 mm",
+        &[
+            ("efficiency_model", 1.0),
+            ("F_c", 300.0),
+            ("F_s", 400.0),
+            ("c_v", 50.0),
+            ("stroke_max", 0.05),
+            ("k_stop", 1e6),
+            ("c_stop", 2000.0),
+            ("load_type", 2.0),
+            ("L_coil", 0.01),
+        ],
+    ),
 ];
 
 fn main() {

@@ -150,6 +150,23 @@ fn main() {
             },
         ),
         (
+            // Every extension with the study's stops: what a user turning
+            // them all on would run.
+            "all with power flow, +-50 mm",
+            Extensions {
+                efficiency_model: 1,
+                f_c: 300.0,
+                f_s: 400.0,
+                c_v: 50.0,
+                stroke_max: 0.05,
+                k_stop: 1e6,
+                c_stop: 2000.0,
+                load_type: 2,
+                l_coil: 0.01,
+                ..off
+            },
+        ),
+        (
             "all with power flow",
             Extensions {
                 efficiency_model: 1,
