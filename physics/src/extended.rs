@@ -2325,7 +2325,14 @@ impl Expansion {
         let leading = without_external(&xi.data.0[0]);
         self.leading = leading;
         let entries = if leading { LEAD } else { N };
-        let size = |x: &[f64; N]| (0..entries).map(|i| x[i].abs() * weights[i]).fold(0.0, f64::max);
+        // `f64::max` takes care of NaN in a few instructions more than the
+        // comparison, which a NaN fails just as well (the size stays).
+        let size = |x: &[f64; N]| {
+            (0..entries).fold(0.0, |size, i| {
+                let entry = x[i].abs() * weights[i];
+                if entry > size { entry } else { size }
+            })
+        };
         let x = norm * h;
         // `e^x` bounds the remainder's factor; within a march's reach
         // (`x <= TAYLOR_REACH`) so does `1 + x + x^2`, without a call.
