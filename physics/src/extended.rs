@@ -787,6 +787,11 @@ impl ExtendedHarvester {
         }
     }
 
+    /// A copy of the kept coefficients (made afresh if there are none).
+    fn kept(&self) -> Coefficients {
+        self.kept_coefficients().copied().unwrap_or_else(|| self.coefficients())
+    }
+
     fn coefficients(&self) -> Coefficients {
         let p = &self.params;
         let g = p.k_g * p.eta_g * p.shaft_speed_per_velocity();
@@ -1435,8 +1440,7 @@ impl ExtendedHarvester {
     /// `external`: for a state with the external input, whose forms need
     /// every pair.
     fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, external: bool) -> usize {
-        let (length, slot) = self.cache.regime().last_piece;
-        if length == tau.to_bits() && !(external && self.cache.piece(slot).leading_only) {
+        if let Some(slot) = self.hinted_piece(tau, external) {
             return slot;
         }
         let key = [regime.packed(), tau.to_bits(), self.r_load.to_bits()];
@@ -1446,6 +1450,14 @@ impl ExtendedHarvester {
         };
         self.cache.regime_mut().last_piece = (tau.to_bits(), slot);
         slot
+    }
+
+    /// The cached regime's piece of length `tau` from its hint, if it is the
+    /// one it took last: [`Self::piece`] without the coefficients.
+    #[inline(always)]
+    fn hinted_piece(&self, tau: f64, external: bool) -> Option<usize> {
+        let (length, slot) = self.cache.regime().last_piece;
+        (length == tau.to_bits() && !(external && self.cache.piece(slot).leading_only)).then_some(slot)
     }
 
     /// [`Self::piece`] where it is new or lacks the external input's pairs.
@@ -1662,15 +1674,18 @@ impl ExtendedHarvester {
     /// Advances by `h > 0` seconds, exactly; the external acceleration moves
     /// along its polynomial, the base velocity with it.
     pub fn step(&mut self, h: f64) {
-        let c = match self.kept_coefficients() {
-            Some(c) => *c,
-            None => {
-                let c = self.coefficients();
-                self.cache.coefficients = Some((self.r_load.to_bits(), c));
-                c
-            }
+        if self.kept_coefficients().is_none() {
+            self.cache.coefficients = Some((self.r_load.to_bits(), self.coefficients()));
+        }
+        // A piece found and applied takes only these of the coefficients
+        // (152 bytes, a call to copy): a switch, a new regime or a new piece
+        // take a copy of them all (`Self::kept`).
+        let lanes = |c: &Coefficients| (self.xi_with(c), c.l_coil > 0.0, c.power_flow);
+        let (mut xi, coil, power_flow) = match self.kept_coefficients() {
+            Some(c) => lanes(c),
+            None => lanes(&self.coefficients()),
         };
-        let mut xi = self.xi_with(&c);
+        let r_load = self.r_load.to_bits();
         let leading = without_external(&xi.data.0[0]);
         let mut remaining = h;
         let mut switched = false;
@@ -1681,7 +1696,9 @@ impl ExtendedHarvester {
         // Bounded by the pieces of a step: a scan length or a switch each.
         for _ in 0..1_000_000 {
             let regime = self.regime;
-            self.regime_data(&c, regime);
+            if !self.cache.find_regime(regime, r_load) {
+                self.regime_data(&self.kept(), regime);
+            }
             let scan = self.cache.regime().scan;
             // The step is in equal pieces of at most `GUARDED` scans, one
             // length a regime step after step; after a switch what is left
@@ -1706,8 +1723,11 @@ impl ExtendedHarvester {
                 (unit, true, pieces_done >= pieces)
             };
             let outcome = if cached {
-                let slot = self.piece(&c, regime, length, !leading);
-                let (end, integrals) = apply(self.cache.piece(slot), &c, &xi);
+                let slot = match self.hinted_piece(length, !leading) {
+                    Some(slot) => slot,
+                    None => self.piece(&self.kept(), regime, length, !leading),
+                };
+                let (end, integrals) = apply_lanes(self.cache.piece(slot), coil, power_flow, &xi);
                 let d = self.cache.regime();
                 // Without the external input (whose entries then stay zero
                 // through the step) the exits over the leading entries only.
@@ -1740,6 +1760,7 @@ impl ExtendedHarvester {
                     }
                     continue;
                 }
+                let c = self.kept();
                 let (d, e) = self.cache.march_parts();
                 match march(d, &c, &xi, length, Some(&end), e) {
                     Some(outcome) => outcome,
@@ -1748,6 +1769,7 @@ impl ExtendedHarvester {
                         .unwrap_or_else(|| self.exponential_piece(&c, &xi, length, Some((end, integrals)))),
                 }
             } else {
+                let c = self.kept();
                 let (d, e) = self.cache.march_parts();
                 match march(d, &c, &xi, length, None, e) {
                     Some(outcome) => outcome,
@@ -1774,7 +1796,7 @@ impl ExtendedHarvester {
                     self.accumulate(&xi, &at, tau, integrals);
                     xi = at;
                     remaining -= tau;
-                    self.regime = self.switch(&c, exit, &xi);
+                    self.regime = self.switch(&self.kept(), exit, &xi);
                     if self.regime.slide == 0 {
                         xi[V] = 0.0;
                     }
@@ -1939,15 +1961,22 @@ fn gram_forms(grams: &[Mat; 4], forms: &mut [[f64; 4]; PAIRS]) {
 /// forms where there is no current.
 /// Every piece is applied here, cached or rebuilt alike: the same bits.
 fn apply(piece: &Piece, c: &Coefficients, xi: &Vec10) -> (Vec10, [f64; 4]) {
+    apply_lanes(piece, c.l_coil > 0.0, c.power_flow, xi)
+}
+
+/// [`apply`] with the coefficients it takes: whether there is a coil, and
+/// efficiency model 1. Inlined into the step, whose common path it is.
+#[inline(always)]
+fn apply_lanes(piece: &Piece, coil: bool, power_flow: bool, xi: &Vec10) -> (Vec10, [f64; 4]) {
     let x = &xi.data.0[0];
     let external = !without_external(x);
     // The current's row of the matrix is zero: from 0 it stays 0, and rows
     // up to `LEAD` keep the vectors' pairs whole.
     let no_current = x[I] == 0.0 && !piece.current_moves;
     // Without a coil the current's integrals are the rod's (`accumulate`).
-    let coil_forms = c.l_coil > 0.0 && !no_current;
+    let coil_forms = coil && !no_current;
     // `z' I` is the power flow's only.
-    match (external, no_current, coil_forms, c.power_flow) {
+    match (external, no_current, coil_forms, power_flow) {
         (false, true, _, _) => apply_leading::<I, LEAD, 2>(piece, x),
         (false, false, false, _) => apply_leading::<LEAD, LEAD, 2>(piece, x),
         (false, false, true, false) => apply_leading::<LEAD, LEAD, 3>(piece, x),
