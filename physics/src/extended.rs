@@ -654,11 +654,16 @@ impl PieceCache {
     }
 
     /// Makes `regime`'s data (for `r_load`) the current, if kept.
+    #[inline(always)]
     fn find_regime(&mut self, regime: Regime, r_load: u64) -> bool {
         let found = |d: &RegimeData| d.regime == regime && d.r_load == r_load;
-        if self.regimes.get(self.current).is_some_and(found) {
-            return true;
-        }
+        self.regimes.get(self.current).is_some_and(found) || self.search_regime(regime, r_load)
+    }
+
+    /// [`Self::find_regime`] past the current: after a switch.
+    #[inline(never)]
+    fn search_regime(&mut self, regime: Regime, r_load: u64) -> bool {
+        let found = |d: &RegimeData| d.regime == regime && d.r_load == r_load;
         match self.regimes.iter().position(found) {
             Some(i) => {
                 self.current = i;
