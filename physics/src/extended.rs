@@ -1897,6 +1897,7 @@ impl ExtendedHarvester {
     /// Adds the energies of a piece of length `tau` in the current regime
     /// (the cache's, whose [`Accrual`] it takes), given its integrals of
     /// `v^2`, `I^2`, the base's power and `v I`.
+    #[inline(always)]
     fn accumulate(&mut self, start: &Vec10, end: &Vec10, tau: f64, integrals: [f64; 4]) {
         let [v2, i2_state, e_in, vi_state] = integrals;
         let a = &self.cache.regime().accrual;
