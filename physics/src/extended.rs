@@ -2191,8 +2191,8 @@ fn without_external(x: &[f64; N]) -> bool {
 /// `M x scale`, the next term of a Taylor series from the last
 /// (`scale = h / k`), for a state whose entries from `K` on are zero.
 #[inline(always)]
-fn next_term<const K: usize>(columns: &[[f64; N]; N], layout: Layout, x: &[f64; N], scale: f64) -> [f64; N] {
-    let Layout::Regime { current } = layout else {
+fn next_term<const K: usize>(columns: &[[f64; N]; N], layout: &Layout, x: &[f64; N], scale: f64) -> [f64; N] {
+    let Layout::Regime { current, rows } = layout else {
         let mut y = leading_product::<K, K>(columns, x);
         for yi in &mut y[..K] {
             *yi *= scale;
@@ -2202,28 +2202,43 @@ fn next_term<const K: usize>(columns: &[[f64; N]; N], layout: Layout, x: &[f64; 
     // The dense product's sums row by row, in its order, without the
     // zeros: the same values.
     let (mut v, mut i) = (0.0, 0.0);
-    for (column, &xj) in columns[..K].iter().zip(&x[..K]) {
-        v += column[V] * xj;
-        i += column[I] * xj;
+    for ((&vj, &ij), &xj) in rows.v[..K].iter().zip(&rows.i[..K]).zip(&x[..K]) {
+        v += vj * xj;
+        i += ij * xj;
     }
     let mut y = [0.0; N];
-    y[Z] = columns[V][Z] * x[V] * scale;
+    y[Z] = rows.singles[0] * x[V] * scale;
     y[V] = v * scale;
-    y[S] = columns[C][S] * x[C] * scale;
-    y[C] = columns[S][C] * x[S] * scale;
-    if current {
+    y[S] = rows.singles[1] * x[C] * scale;
+    y[C] = rows.singles[2] * x[S] * scale;
+    if *current {
         y[I] = i * scale;
     }
     if K > LEAD {
-        y[YV] = columns[A][YV] * x[A] * scale;
-        y[A] = columns[A1][A] * x[A1] * scale;
-        y[A1] = columns[A2][A1] * x[A2] * scale;
+        y[YV] = rows.singles[3] * x[A] * scale;
+        y[A] = rows.singles[4] * x[A1] * scale;
+        y[A1] = rows.singles[5] * x[A2] * scale;
     }
     y
 }
 
+/// A matrix's entries in the regimes' layout by rows ([`Layout::Regime`]):
+/// the acceleration's and the current's rows whole, and the one entry of
+/// the rows of `z`, `S`, `C`, `y'`, `a` and `a'`, in that order: loads in
+/// a Taylor term's order rather than a column apart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Rows {
+    v: [f64; N],
+    i: [f64; N],
+    singles: [f64; 6],
+}
+
 /// Where a matrix's nonzero entries may be.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "kept once per regime and passed by reference: the rows are what a Taylor term reads"
+)]
 enum Layout {
     /// Anywhere.
     Dense,
@@ -2232,7 +2247,7 @@ enum Layout {
     /// in the rows of `z`, the excitation's sine and cosine and the external
     /// input's, whose derivatives are other entries. A Taylor term then
     /// takes about half the dense product's multiplications.
-    Regime { current: bool },
+    Regime { current: bool, rows: Rows },
 }
 
 impl Layout {
@@ -2255,6 +2270,11 @@ impl Layout {
         if fits {
             Layout::Regime {
                 current: (0..N).any(|j| m[(I, j)] != 0.0),
+                rows: Rows {
+                    v: std::array::from_fn(|j| m[(V, j)]),
+                    i: std::array::from_fn(|j| m[(I, j)]),
+                    singles: [m[(Z, V)], m[(S, C)], m[(C, S)], m[(YV, A)], m[(A, A1)], m[(A1, A2)]],
+                },
             }
         } else {
             Layout::Dense
@@ -2335,7 +2355,7 @@ impl Expansion {
     }
 
     /// The expansion from `xi` over `h` in place of the last.
-    fn expand(&mut self, m: &Mat, layout: Layout, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
+    fn expand(&mut self, m: &Mat, layout: &Layout, norm: f64, weights: &[f64; N], xi: &Vec10, h: f64) {
         // Where `|B| h` is small the bound before is about as tight: the
         // loop without the check after then.
         if norm * h > 0.25 {
@@ -2350,7 +2370,7 @@ impl Expansion {
     fn expand_checked<const AFTER: bool>(
         &mut self,
         m: &Mat,
-        layout: Layout,
+        layout: &Layout,
         norm: f64,
         weights: &[f64; N],
         xi: &Vec10,
@@ -2733,7 +2753,7 @@ fn march(
         }
     };
     for j in 0..count {
-        e.expand(&d.matrix, d.layout, d.norm, &d.weights, &x, h);
+        e.expand(&d.matrix, &d.layout, d.norm, &d.weights, &x, h);
         // The last sub-interval ends at the cached piece's end where given:
         // exact, where the expansion's would only round differently. The
         // expansion's end with its change, for the primitive.
@@ -4093,16 +4113,19 @@ mod tests {
             let m = h.matrix(c, r);
             let layout = Layout::of(&m);
             let current = c.l_coil > 0.0 && r.conduct != 0;
-            assert_eq!(layout, Layout::Regime { current }, "{r:?}");
+            assert!(
+                matches!(layout, Layout::Regime { current: c, .. } if c == current),
+                "{r:?}"
+            );
             let columns = &m.data.0;
             assert_eq!(
-                next_term::<N>(columns, layout, &x, 0.3),
-                next_term::<N>(columns, Layout::Dense, &x, 0.3),
+                next_term::<N>(columns, &layout, &x, 0.3),
+                next_term::<N>(columns, &Layout::Dense, &x, 0.3),
                 "{r:?}"
             );
             assert_eq!(
-                next_term::<LEAD>(columns, layout, &leading, 0.3),
-                next_term::<LEAD>(columns, Layout::Dense, &leading, 0.3),
+                next_term::<LEAD>(columns, &layout, &leading, 0.3),
+                next_term::<LEAD>(columns, &Layout::Dense, &leading, 0.3),
                 "{r:?}"
             );
         });
@@ -4126,7 +4149,7 @@ mod tests {
             let (norm, weights) = (balanced_norm(&m, &scales), scales.map(|d| 1.0 / d));
             for start in [x, leading] {
                 let mut e = Expansion::empty();
-                e.expand(&m, Layout::of(&m), norm, &weights, &vector(start), 1e-3);
+                e.expand(&m, &Layout::of(&m), norm, &weights, &vector(start), 1e-3);
                 assert!(e.len > 3, "{r:?}: {}", e.len);
                 for theta in [1e-6, 0.1, 0.37, 0.999, 1.0] {
                     let (at, change) = e.at_and_change(theta);
