@@ -2193,11 +2193,7 @@ fn without_external(x: &[f64; N]) -> bool {
 #[inline(always)]
 fn next_term<const K: usize>(columns: &[[f64; N]; N], layout: &Layout, x: &[f64; N], scale: f64) -> [f64; N] {
     let Layout::Regime { current, rows } = layout else {
-        let mut y = leading_product::<K, K>(columns, x);
-        for yi in &mut y[..K] {
-            *yi *= scale;
-        }
-        return y;
+        return dense_term::<K>(columns, x, scale);
     };
     // The dense product's sums row by row, in its order, without the
     // zeros: the same values.
@@ -2218,6 +2214,27 @@ fn next_term<const K: usize>(columns: &[[f64; N]; N], layout: &Layout, x: &[f64;
         y[YV] = rows.singles[3] * x[A] * scale;
         y[A] = rows.singles[4] * x[A1] * scale;
         y[A1] = rows.singles[5] * x[A2] * scale;
+    }
+    y
+}
+
+/// `x.exp()` where a call must not be made on both sides of a branch (the
+/// compiler takes `exp` for free of side effects and calls it before it
+/// knows which side is taken).
+#[cold]
+#[inline(never)]
+fn exp_out_of_line(x: f64) -> f64 {
+    x.exp()
+}
+
+/// [`next_term`] of a matrix in no particular layout: out of line, so that
+/// a march does not hoist (and spill) the whole matrix's loads for the
+/// regimes' layout, which reads its rows only.
+#[inline(never)]
+fn dense_term<const K: usize>(columns: &[[f64; N]; N], x: &[f64; N], scale: f64) -> [f64; N] {
+    let mut y = leading_product::<K, K>(columns, x);
+    for yi in &mut y[..K] {
+        *yi *= scale;
     }
     y
 }
@@ -2391,7 +2408,11 @@ impl Expansion {
         let x = norm * h;
         // `e^x` bounds the remainder's factor; within a march's reach
         // (`x <= TAYLOR_REACH`) so does `1 + x + x^2`, without a call.
-        let bound = if x <= TAYLOR_REACH { 1.0 + x + x * x } else { x.exp() };
+        let bound = if x <= TAYLOR_REACH {
+            1.0 + x + x * x
+        } else {
+            exp_out_of_line(x)
+        };
         self.p[0] = xi.data.0[0];
         self.len = 1;
         let tolerance = if AFTER {
