@@ -543,19 +543,7 @@ const EXTENSION_CASES: [(&str, &[(&str, f64)]); 11] = [
             ("load_type", 2.0),
         ],
     ),
-    (
-        "all, +-50 mm stroke",
-        &[
-            ("F_c", 300.0),
-            ("F_s", 400.0),
-            ("c_v", 50.0),
-            ("stroke_max", 0.05),
-            ("k_stop", 1e6),
-            ("c_stop", 2000.0),
-            ("load_type", 2.0),
-            ("L_coil", 0.01),
-        ],
-    ),
+    ("all, +-50 mm stroke", &ALL_50),
     (
         "all together",
         &[
@@ -573,19 +561,32 @@ const EXTENSION_CASES: [(&str, &[(&str, f64)]); 11] = [
     ("power flow, battery", &[("efficiency_model", 1.0), ("load_type", 2.0)]),
     (
         "all with power flow, +-50 mm",
-        &[
-            ("efficiency_model", 1.0),
-            ("F_c", 300.0),
-            ("F_s", 400.0),
-            ("c_v", 50.0),
-            ("stroke_max", 0.05),
-            ("k_stop", 1e6),
-            ("c_stop", 2000.0),
-            ("load_type", 2.0),
-            ("L_coil", 0.01),
-        ],
+        &with_first(("efficiency_model", 1.0), ALL_50),
     ),
 ];
+
+/// Every extension but the power flow, with the study's stops.
+const ALL_50: [(&str, f64); 8] = [
+    ("F_c", 300.0),
+    ("F_s", 400.0),
+    ("c_v", 50.0),
+    ("stroke_max", 0.05),
+    ("k_stop", 1e6),
+    ("c_stop", 2000.0),
+    ("load_type", 2.0),
+    ("L_coil", 0.01),
+];
+
+/// `settings` with `first` set before them.
+const fn with_first(first: (&'static str, f64), settings: [(&'static str, f64); 8]) -> [(&'static str, f64); 9] {
+    let mut out = [first; 9];
+    let mut i = 0;
+    while i < settings.len() {
+        out[i + 1] = settings[i];
+        i += 1;
+    }
+    out
+}
 
 fn main() {
     if std::env::args().any(|a| a == "--extensions") {

@@ -53,6 +53,18 @@ fn main() {
         black_box(h.z);
     };
     let off = Extensions::OFF;
+    // Every extension but the power flow, with the study's stops.
+    let all_50 = Extensions {
+        f_c: 300.0,
+        f_s: 400.0,
+        c_v: 50.0,
+        stroke_max: 0.05,
+        k_stop: 1e6,
+        c_stop: 2000.0,
+        load_type: 2,
+        l_coil: 0.01,
+        ..off
+    };
     let cases = [
         ("extended, all off", off),
         ("viscous c_v = 50", Extensions { c_v: 50.0, ..off }),
@@ -103,21 +115,7 @@ fn main() {
                 ..off
             },
         ),
-        (
-            // Every extension but the power flow, with the study's stops.
-            "all, +-50 mm stroke",
-            Extensions {
-                f_c: 300.0,
-                f_s: 400.0,
-                c_v: 50.0,
-                stroke_max: 0.05,
-                k_stop: 1e6,
-                c_stop: 2000.0,
-                load_type: 2,
-                l_coil: 0.01,
-                ..off
-            },
-        ),
+        ("all, +-50 mm stroke", all_50),
         (
             // Stops at +-1.5 mm, which the rod reaches at every reversal: a
             // switch every 10 ms, stick, slip, stops and bridge in turn.
@@ -155,15 +153,7 @@ fn main() {
             "all with power flow, +-50 mm",
             Extensions {
                 efficiency_model: 1,
-                f_c: 300.0,
-                f_s: 400.0,
-                c_v: 50.0,
-                stroke_max: 0.05,
-                k_stop: 1e6,
-                c_stop: 2000.0,
-                load_type: 2,
-                l_coil: 0.01,
-                ..off
+                ..all_50
             },
         ),
         (
