@@ -279,8 +279,14 @@ fn time_per_op(repetitions: usize, per_batch: usize, mut batch: impl FnMut()) ->
 
 /// The library to load, where it came from, and the folder to remove once
 /// it is loaded.
+/// The library given on the command line: the first argument that is not a
+/// flag (`--extensions` may come before or after it).
+fn given_library() -> Option<std::ffi::OsString> {
+    std::env::args_os().skip(1).find(|a| !a.to_string_lossy().starts_with("--"))
+}
+
 fn library() -> (PathBuf, String, Option<PathBuf>) {
-    if let Some(path) = std::env::args_os().nth(1) {
+    if let Some(path) = given_library() {
         return (PathBuf::from(path), "given as the argument".into(), None);
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -594,7 +600,7 @@ fn main() {
     }
     let api = load_library();
     // The vehicle FMUs too, unless a library was given.
-    let with_vehicle = std::env::args_os().nth(1).is_none();
+    let with_vehicle = given_library().is_none();
     let (guid, p_avg_vr) = guid_and_p_avg();
     let callbacks = callbacks();
 
