@@ -282,7 +282,9 @@ fn time_per_op(repetitions: usize, per_batch: usize, mut batch: impl FnMut()) ->
 /// The library given on the command line: the first argument that is not a
 /// flag (`--extensions` may come before or after it).
 fn given_library() -> Option<std::ffi::OsString> {
-    std::env::args_os().skip(1).find(|a| !a.to_string_lossy().starts_with("--"))
+    std::env::args_os()
+        .skip(1)
+        .find(|a| !a.to_string_lossy().starts_with("--"))
 }
 
 fn library() -> (PathBuf, String, Option<PathBuf>) {
