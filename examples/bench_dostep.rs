@@ -277,8 +277,6 @@ fn time_per_op(repetitions: usize, per_batch: usize, mut batch: impl FnMut()) ->
     (ns[0], ns[ns.len() / 2])
 }
 
-/// The library to load, where it came from, and the folder to remove once
-/// it is loaded.
 /// The library given on the command line: the first argument that is not a
 /// flag (`--extensions` may come before or after it).
 fn given_library() -> Option<std::ffi::OsString> {
@@ -287,6 +285,8 @@ fn given_library() -> Option<std::ffi::OsString> {
         .find(|a| !a.to_string_lossy().starts_with("--"))
 }
 
+/// The library to load, where it came from, and the folder to remove once
+/// it is loaded.
 fn library() -> (PathBuf, String, Option<PathBuf>) {
     if let Some(path) = given_library() {
         return (PathBuf::from(path), "given as the argument".into(), None);
