@@ -657,13 +657,13 @@ impl PieceCache {
     #[inline(always)]
     fn find_regime(&mut self, regime: Regime, r_load: u64) -> bool {
         let found = |d: &RegimeData| d.regime == regime && d.r_load == r_load;
-        self.regimes.get(self.current).is_some_and(found) || self.search_regime(regime, r_load)
+        self.regimes.get(self.current).is_some_and(found) || self.search_regime(found)
     }
 
-    /// [`Self::find_regime`] past the current: after a switch.
+    /// [`Self::find_regime`] past the current (after a switch): makes the
+    /// first regime's data that is `found` the current.
     #[inline(never)]
-    fn search_regime(&mut self, regime: Regime, r_load: u64) -> bool {
-        let found = |d: &RegimeData| d.regime == regime && d.r_load == r_load;
+    fn search_regime(&mut self, found: impl Fn(&RegimeData) -> bool) -> bool {
         match self.regimes.iter().position(found) {
             Some(i) => {
                 self.current = i;
@@ -792,9 +792,19 @@ impl ExtendedHarvester {
         }
     }
 
+    /// `f` of the kept coefficients, or of ones made afresh if there are
+    /// none, without copying the kept ones.
+    #[inline(always)]
+    fn with_kept<R>(&self, f: impl FnOnce(&Coefficients) -> R) -> R {
+        match self.kept_coefficients() {
+            Some(c) => f(c),
+            None => f(&self.coefficients()),
+        }
+    }
+
     /// A copy of the kept coefficients (made afresh if there are none).
     fn kept(&self) -> Coefficients {
-        self.kept_coefficients().copied().unwrap_or_else(|| self.coefficients())
+        self.with_kept(|c| *c)
     }
 
     fn coefficients(&self) -> Coefficients {
@@ -1262,8 +1272,7 @@ impl ExtendedHarvester {
     /// excitation), and one for each switch (a guarded piece spans three,
     /// and is taken again in twentieths where an exit turns back).
     pub fn max_step(&self) -> f64 {
-        self.kept_coefficients()
-            .map_or_else(|| self.coefficients().longest_step, |c| c.longest_step)
+        self.with_kept(|c| c.longest_step)
     }
 
     /// Classifies the regime afresh from the state and inputs (before the
@@ -1685,11 +1694,7 @@ impl ExtendedHarvester {
         // A piece found and applied takes only these of the coefficients
         // (152 bytes, a call to copy): a switch, a new regime or a new piece
         // take a copy of them all (`Self::kept`).
-        let lanes = |c: &Coefficients| (self.xi_with(c), c.l_coil > 0.0, c.power_flow);
-        let (mut xi, coil, power_flow) = match self.kept_coefficients() {
-            Some(c) => lanes(c),
-            None => lanes(&self.coefficients()),
-        };
+        let (mut xi, coil, power_flow) = self.with_kept(|c| (self.xi_with(c), c.l_coil > 0.0, c.power_flow));
         let r_load = self.r_load.to_bits();
         let leading = without_external(&xi.data.0[0]);
         let mut remaining = h;
