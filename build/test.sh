@@ -31,6 +31,21 @@ fi
 # test, the examples pytest runs): backtraces keep file and line, and linking
 # the 43 test binaries takes less time.
 export CARGO_PROFILE_DEV_DEBUG=line-tables-only
+# No incremental caches: the suite builds each crate once per run, and they
+# would take about 0.9 GB of target/debug (the disk of a CI machine has run
+# out with them).
+export CARGO_INCREMENTAL=0
+
+# The disk: a fresh run fills about 7 GB of target/ (the cross builds, wine's
+# prefix, the Python environment, the test builds) and about 2 GB outside it
+# (Debian's packages, cargo's registry). Said at the start and the end, so a
+# run that fails with "No space left on device" shows what it had.
+need_gb=9
+free_gb() { df -Pk target | awk 'NR == 2 { printf "%.1f", $4 / 1048576 }'; }
+echo "test.sh: $(free_gb) GB free on the disk of target/ (a fresh run needs about $need_gb GB)" >&2
+if awk -v f="$(free_gb)" -v n="$need_gb" 'BEGIN { exit !(f < n) }'; then
+    echo "test.sh: WARNING: less than $need_gb GB free; stages may fail with 'No space left on device'" >&2
+fi
 
 fuzz_smoke="${FUZZ_SMOKE:-0}"
 names=() statuses=() details=() times=()
@@ -145,6 +160,9 @@ detail() {
             ;;
         *) if [ "$status" = 0 ]; then DETAIL="clean"; else DETAIL="see $log"; fi ;;
     esac
+    if [ "$status" != 0 ] && grep -q 'No space left on device' "$log"; then
+        DETAIL="the disk was full (No space left on device; $(free_gb) GB free now); $DETAIL"
+    fi
 }
 
 # Beyond the toolchains: valgrind (leak cycles) and libtbb12, the library of
@@ -179,6 +197,14 @@ stage "ruff" python_stage ruff_all
 
 finish "cross toolchains"
 stage "cross platforms" env CROSS_PLATFORMS="$cross_platforms" bash build/cross/test.sh
+# The later stages' builds take about 2 GB more. Short of that (and a
+# margin), the other platforms' test builds go: nothing later uses them, and
+# the next run builds them again (about 5 minutes).
+if awk -v f="$(free_gb)" 'BEGIN { exit !(f < 3) }'; then
+    echo "test.sh: $(free_gb) GB free: removing the other platforms' test builds (target/cross/build/*/debug)" >&2
+    rm -rf target/cross/build/*/debug
+    echo "test.sh: $(free_gb) GB free" >&2
+fi
 stage "cargo test" cargo test --workspace
 stage "leak cycles" bash build/valgrind_cycles.sh
 if [ "$fuzz_smoke" = 1 ]; then
@@ -198,4 +224,5 @@ for i in "${!names[@]}"; do
     [ "${statuses[$i]}" = ok ] || bad=1
 done
 echo "tests: $passed passed, $failed failed"
+echo "disk: target/ takes $(du -sk target | awk '{ printf "%.1f", $1 / 1048576 }') GB; $(free_gb) GB free"
 exit "$bad"
