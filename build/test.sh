@@ -36,7 +36,7 @@ export CARGO_PROFILE_DEV_DEBUG=line-tables-only
 # out with them).
 export CARGO_INCREMENTAL=0
 
-# The disk: a fresh run fills about 7 GB of target/ (the cross builds, wine's
+# The disk: a fresh run fills about 6.6 GB of target/ (the cross builds, wine's
 # prefix, the Python environment, the test builds) and about 2 GB outside it
 # (Debian's packages, cargo's registry). Said at the start and the end, so a
 # run that fails with "No space left on device" shows what it had.
