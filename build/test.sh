@@ -36,10 +36,12 @@ export CARGO_PROFILE_DEV_DEBUG=line-tables-only
 # out with them).
 export CARGO_INCREMENTAL=0
 
-# The disk: a fresh run fills about 6.6 GB of target/ (the cross builds, wine's
-# prefix, the Python environment, the test builds) and about 2 GB outside it
-# (Debian's packages, cargo's registry). Said at the start and the end, so a
-# run that fails with "No space left on device" shows what it had.
+# The disk: a fresh run fills about 6.6 GB of target/ as du counts it (the
+# cross builds, the std's sysroot, 1.4 GB of hard links to rustup's files where
+# they share a disk, wine's prefix, the Python environment, the test builds)
+# and about 2 GB outside it (Debian's packages, cargo's registry). Said at the
+# start and the end, so a run that fails with "No space left on device" shows
+# what it had.
 need_gb=9
 free_gb() { df -Pk target | awk 'NR == 2 { printf "%.1f", $4 / 1048576 }'; }
 echo "test.sh: $(free_gb) GB free on the disk of target/ (a fresh run needs about $need_gb GB)" >&2
