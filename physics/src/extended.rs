@@ -1454,9 +1454,15 @@ impl ExtendedHarvester {
     /// `external`: for a state with the external input, whose forms need
     /// every pair.
     fn piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, external: bool) -> usize {
-        if let Some(slot) = self.hinted_piece(tau, external) {
-            return slot;
+        match self.hinted_piece(tau, external) {
+            Some(slot) => slot,
+            None => self.looked_up_piece(c, regime, tau, external),
         }
+    }
+
+    /// [`Self::piece`] where the regime's hint is another piece: looked up
+    /// by its key, made if new, and made the hint.
+    fn looked_up_piece(&mut self, c: &Coefficients, regime: Regime, tau: f64, external: bool) -> usize {
         let key = [regime.packed(), tau.to_bits(), self.r_load.to_bits()];
         let slot = match self.cache.find(&key) {
             Some(slot) if !(external && self.cache.piece(slot).leading_only) => slot,
@@ -1551,12 +1557,22 @@ impl ExtendedHarvester {
         piece.leading_only = false;
     }
 
-    /// Makes the cache's regime data `regime`'s, unless it is already.
+    /// Makes the cache's regime data `regime`'s, unless it is already (the
+    /// step looks up first itself, so that it copies the coefficients only
+    /// for a new regime).
+    #[cfg(test)]
     fn regime_data(&mut self, c: &Coefficients, regime: Regime) {
-        let r_load = self.r_load.to_bits();
-        if self.cache.find_regime(regime, r_load) {
-            return;
+        if !self.cache.find_regime(regime, self.r_load.to_bits()) {
+            self.new_regime_data(c, regime);
         }
+    }
+
+    /// [`Self::regime_data`] where the cache has none for `regime`: made,
+    /// and made the current.
+    #[cold]
+    #[inline(never)]
+    fn new_regime_data(&mut self, c: &Coefficients, regime: Regime) {
+        let r_load = self.r_load.to_bits();
         let matrix = self.matrix(c, regime);
         let mut exits = Exits::new();
         self.exit_rows(c, regime, &mut exits);
@@ -1707,7 +1723,7 @@ impl ExtendedHarvester {
         for _ in 0..1_000_000 {
             let regime = self.regime;
             if !self.cache.find_regime(regime, r_load) {
-                self.regime_data(&self.kept(), regime);
+                self.new_regime_data(&self.kept(), regime);
             }
             let scan = self.cache.regime().scan;
             // The step is in equal pieces of at most `GUARDED` scans, one
@@ -1735,7 +1751,7 @@ impl ExtendedHarvester {
             let outcome = if cached {
                 let slot = match self.hinted_piece(length, !leading) {
                     Some(slot) => slot,
-                    None => self.piece(&self.kept(), regime, length, !leading),
+                    None => self.looked_up_piece(&self.kept(), regime, length, !leading),
                 };
                 let (end, integrals) = apply_lanes(self.cache.piece(slot), coil, power_flow, &xi);
                 let d = self.cache.regime();
