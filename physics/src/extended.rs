@@ -639,7 +639,8 @@ impl PieceCache {
         &mut self.pieces[slot]
     }
 
-    /// The data of the regime last made by [`ExtendedHarvester::regime_data`].
+    /// The data of the regime last found ([`PieceCache::find_regime`]) or
+    /// made ([`ExtendedHarvester::new_regime_data`]).
     fn regime(&self) -> &RegimeData {
         &self.regimes[self.current]
     }
@@ -1567,8 +1568,8 @@ impl ExtendedHarvester {
         }
     }
 
-    /// [`Self::regime_data`] where the cache has none for `regime`: made,
-    /// and made the current.
+    /// `regime`'s data where the cache has none (the step and
+    /// `regime_data` look it up first): made, and made the current.
     #[cold]
     #[inline(never)]
     fn new_regime_data(&mut self, c: &Coefficients, regime: Regime) {
